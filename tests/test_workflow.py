@@ -87,7 +87,7 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(tmp_path):
                           "aircraft_modified_pole_zero", "airfoil_pole_zero",
                           "fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "fig13",
                           # the sweeps module imports tailoring: the assumption variants and the weighting study
-                          "assumption_variant", "assumption_sweep", "assumption_sweep_figure", "lqr_weighting_study",
+                          "assumption_variants", "assumption_sweep", "assumption_sweep_figure", "lqr_weighting_study",
                           "claims", "verify_data", "report"}
     cases = {
         "plots.py": figure_rules,

@@ -4,26 +4,45 @@ The public namespace is listed in ``__all__``; the submodules hold the rest:
 ``theodorsen`` (aerodynamics), ``models`` (Airfoil, Aircraft), ``stability`` (boundaries,
 stability index), ``flutter`` (exact-Theodorsen oracle), ``lqr`` (checked Riccati numerics),
 ``control`` (LQR laws on the models), ``sensitivity`` and ``tailoring`` (the design cycle), ``plots`` and ``schematic`` (figures), ``verify``.
-"""
-from .control import channel_zeros, cost_grid, lqr_design
-from .models import Aircraft, Airfoil, PolynomialStateSpace
-from .sensitivity import index_and_gradient
-from .stability import stability_boundaries, stability_index
-from .theodorsen import JONES_WAGNER, WagnerApproximation, section_loads, t_functions, theodorsen_function
 
-__all__ = [
-    "Airfoil",
-    "Aircraft",
-    "PolynomialStateSpace",
-    "stability_boundaries",
-    "stability_index",
-    "lqr_design",
-    "cost_grid",
-    "channel_zeros",
-    "index_and_gradient",
-    "JONES_WAGNER",
-    "WagnerApproximation",
-    "section_loads",
-    "t_functions",
-    "theodorsen_function",
-]
+Names and submodules are imported on first use (PEP 562), so ``import aeroservo`` costs almost
+nothing and a pipeline job loads only what it uses (a plotting job never imports scipy).
+"""
+from importlib import import_module
+
+# public name -> submodule that defines it
+_EXPORTS = {
+    "Airfoil": "models",
+    "Aircraft": "models",
+    "PolynomialStateSpace": "models",
+    "stability_boundaries": "stability",
+    "stability_index": "stability",
+    "lqr_design": "control",
+    "cost_grid": "control",
+    "channel_zeros": "control",
+    "index_and_gradient": "sensitivity",
+    "JONES_WAGNER": "theodorsen",
+    "WagnerApproximation": "theodorsen",
+    "section_loads": "theodorsen",
+    "t_functions": "theodorsen",
+    "theodorsen_function": "theodorsen",
+}
+_SUBMODULES = {"cases", "claims", "cli", "control", "flutter", "lqr", "models", "plots", "schematic",
+               "sensitivity", "stability", "sweeps", "tailoring", "theodorsen", "verify"}
+
+__all__ = list(_EXPORTS)
+
+
+def __getattr__(name):
+    if name in _EXPORTS:
+        value = getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
+    elif name in _SUBMODULES:
+        value = import_module(f".{name}", __name__)
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value  # later look-ups skip this function
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__) | _SUBMODULES)

@@ -1,26 +1,26 @@
 # The assumptions sweep: the key results rebuilt with each alternative of each reconstructed
-# assumption (config `assumptions:`), one job per variant, gathered into one table and figure.
+# assumption (config `assumptions:`), all variants in one job (each is a few seconds of work, and
+# a job of its own would spend about as long again starting Python), gathered into one table and
+# figure.
 
 
-wildcard_constraints:
-    assumption=r"[a-z_]+",
-    variant=r"\d+",
-
-
-rule assumption_variant:
+rule assumption_variants:
     input:
         script_inputs("sweeps", "cases"),
     output:
-        "results/assumptions/{assumption}/{variant}.csv",
+        variant_files(),
     params:
-        config=variant_config,
-        value=lambda w: ASSUMPTION_VARIANTS[(w.assumption, int(w.variant))][0],
+        # one entry per output file, in the same order
+        variants=[{"assumption": name, "value": value, "config": variant}
+                  for (name, _), (value, variant) in ASSUMPTION_VARIANTS.items()],
     conda:
         ENV
+    benchmark:
+        "results/benchmarks/assumption_variants.tsv",
     log:
-        "results/logs/assumptions/{assumption}_{variant}.log",
+        "results/logs/assumption_variants.log",
     script:
-        "../scripts/assumption_variant.py"
+        "../scripts/assumption_variants.py"
 
 
 rule assumption_sweep:
@@ -31,6 +31,8 @@ rule assumption_sweep:
         "results/data/assumption_sweep.csv",
     conda:
         ENV
+    benchmark:
+        "results/benchmarks/assumption_sweep.tsv",
     log:
         "results/logs/assumption_sweep.log",
     script:
@@ -46,6 +48,8 @@ rule assumption_sweep_figure:
         pdf="results/figures/assumption_sweep.pdf",
     conda:
         ENV
+    benchmark:
+        "results/benchmarks/assumption_sweep_figure.tsv",
     log:
         "results/logs/assumption_sweep_figure.log",
     script:

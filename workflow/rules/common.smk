@@ -122,10 +122,6 @@ def load_assumption_variants():
 ASSUMPTION_VARIANTS = load_assumption_variants()
 
 
-def variant_config(wildcards):
-    return ASSUMPTION_VARIANTS[(wildcards.assumption, int(wildcards.variant))][1]
-
-
 def variant_files(wildcards=None):
     return [f"results/assumptions/{name}/{i}.csv" for name, i in ASSUMPTION_VARIANTS]
 

@@ -27,6 +27,8 @@ rule cost_grid_chunk:
     threads: cfg("control", "workers")
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/cost_grid_chunk_{fig}_chunk{chunk}of{n}.tsv",
     log:
         "{root}/logs/{fig}_cost_chunk{chunk}of{n}.log",
     script:
@@ -49,6 +51,8 @@ rule cost_grid:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/cost_grid_{fig}.tsv",
     log:
         "{root}/logs/{fig}_cost_grid.log",
     script:
@@ -68,6 +72,8 @@ rule airfoil_closed_loop_boundaries:
         control=cfg("control"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/airfoil_closed_loop_boundaries_udes{udes}.tsv",
     log:
         "{root}/logs/airfoil_closed_loop_boundaries_udes{udes}.log",
     script:
@@ -86,6 +92,8 @@ rule aircraft_pole_zero:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/aircraft_pole_zero.tsv",
     log:
         "{root}/logs/aircraft_pole_zero.log",
     script:
@@ -104,6 +112,8 @@ rule airfoil_pole_zero:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/airfoil_pole_zero.tsv",
     log:
         "{root}/logs/airfoil_pole_zero.log",
     script:
@@ -123,6 +133,8 @@ rule lqr_weighting_study:
         control=cfg("control"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/lqr_weighting_study.tsv",
     log:
         "{root}/logs/lqr_weighting_study.log",
     script:

@@ -13,6 +13,8 @@ rule fig01:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig01.tsv",
     log:
         "{root}/logs/fig01.log",
     script:
@@ -32,6 +34,8 @@ rule fig02:
                           rf"$\bar x = {c['aircraft']['x_bar']:g}$): boundaries vs tail size $b_t/b$"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig02.tsv",
     log:
         "{root}/logs/fig02.log",
     script:
@@ -53,6 +57,8 @@ rule fig06:
         title=study_title("Airfoil: stability boundaries"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig06_udes{udes}.tsv",
     log:
         "{root}/logs/fig06_udes{udes}.log",
     script:
@@ -67,6 +73,8 @@ rule fig06_paper:
         **figure("fig06"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig06_paper.tsv",
     log:
         "{root}/logs/fig06.log",
     shell:
@@ -84,6 +92,8 @@ rule fig03:
         title=study_title(lambda c: rf"Aircraft (no tail, $\bar x = {c['aircraft']['x_bar']:g}$): LQR cost $J$"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig03.tsv",
     log:
         "{root}/logs/fig03.log",
     script:
@@ -101,6 +111,8 @@ rule fig05:
         title=study_title("Airfoil: LQR cost $J$"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig05.tsv",
     log:
         "{root}/logs/fig05.log",
     script:
@@ -119,6 +131,8 @@ rule fig04:
         title=study_title(lambda c: rf"Aircraft (no tail, $\bar x = {c['aircraft']['x_bar']:g}$): poles and channel zeros vs $\bar U$"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig04.tsv",
     log:
         "{root}/logs/fig04.log",
     script:
@@ -137,6 +151,8 @@ rule fig08:
         title=study_title(r"Airfoil: poles and channel zeros vs $\bar U$"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig08.tsv",
     log:
         "{root}/logs/fig08.log",
     script:
@@ -154,6 +170,8 @@ rule fig07:
         title=study_title("Airfoil tailoring: design-cycle history"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig07.tsv",
     log:
         "{root}/logs/fig07.log",
     script:
@@ -171,6 +189,8 @@ rule fig10:
         title=study_title("Aircraft tailoring (no tail): design-cycle history"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig10.tsv",
     log:
         "{root}/logs/fig10.log",
     script:
@@ -188,6 +208,8 @@ rule fig11:
         title=study_title(r"Aircraft: optimal sensitivities $\partial F_s / \partial Q_\theta$ per design cycle"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig11.tsv",
     log:
         "{root}/logs/fig11.log",
     script:
@@ -205,6 +227,8 @@ rule fig09:
         title=study_title(r"Airfoil: closed-loop velocity root loci (eigenvalues of $A(\bar U) + BG$)"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig09.tsv",
     log:
         "{root}/logs/fig09.log",
     script:
@@ -222,6 +246,8 @@ rule fig13:
         title=study_title(r"Aircraft: closed-loop velocity root loci (eigenvalues of $A(\bar U) + BG$)"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig13.tsv",
     log:
         "{root}/logs/fig13.log",
     script:
@@ -240,6 +266,8 @@ rule fig12:
         title=study_title(r"Aircraft, modified structure: poles and channel zeros vs $\bar U$"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/fig12.tsv",
     log:
         "{root}/logs/fig12.log",
     script:

@@ -14,6 +14,8 @@ rule aircraft_open_loop_boundaries:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/aircraft_open_loop_boundaries.tsv",
     log:
         "{root}/logs/aircraft_open_loop_boundaries.log",
     script:
@@ -32,6 +34,8 @@ rule airfoil_open_loop_boundaries:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/airfoil_open_loop_boundaries.tsv",
     log:
         "{root}/logs/airfoil_open_loop_boundaries.log",
     script:

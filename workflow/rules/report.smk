@@ -21,6 +21,8 @@ rule claims:
         context={"omega_h": config["airfoil"]["omega_h"]},
     conda:
         ENV
+    benchmark:
+        "results/benchmarks/claims.tsv",
     log:
         "results/logs/claims.log",
     script:
@@ -48,6 +50,8 @@ rule report:
         config=config,
     conda:
         ENV
+    benchmark:
+        "results/benchmarks/report.tsv",
     log:
         "results/logs/report.log",
     script:

@@ -14,6 +14,8 @@ rule airfoil_tailoring:
         control=cfg("control"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/airfoil_tailoring.tsv",
     log:
         "{root}/logs/airfoil_tailoring.log",
     script:
@@ -33,6 +35,8 @@ rule aircraft_tailoring:
         control=cfg("control"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/aircraft_tailoring.tsv",
     log:
         "{root}/logs/aircraft_tailoring.log",
     script:
@@ -53,6 +57,8 @@ rule airfoil_root_locus:
         control=cfg("control"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/airfoil_root_locus.tsv",
     log:
         "{root}/logs/airfoil_root_locus.log",
     script:
@@ -74,6 +80,8 @@ rule aircraft_root_locus:
         control=cfg("control"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/aircraft_root_locus.tsv",
     log:
         "{root}/logs/aircraft_root_locus.log",
     script:
@@ -94,6 +102,8 @@ rule aircraft_modified_pole_zero:
         assumptions=cfg("assumptions"),
     conda:
         ENV
+    benchmark:
+        "{root}/benchmarks/aircraft_modified_pole_zero.tsv",
     log:
         "{root}/logs/aircraft_modified_pole_zero.log",
     script:

@@ -1,0 +1,26 @@
+"""Every job leaves a benchmark file, so where a rebuild's time goes is a file (README, Speed)."""
+import re
+from pathlib import Path
+
+import pytest
+
+RULES = Path(__file__).resolve().parents[1] / "workflow" / "rules"
+# verify.smk's rules are the verification gate (owned elsewhere); studies.smk holds target rules only
+WITHOUT_JOBS = {"verify.smk", "studies.smk"}
+
+
+def _rule_blocks(text):
+    """``(name, body)`` of every named rule in a Snakemake file."""
+    starts = [(m.start(), m.group(1)) for m in re.finditer(r"^rule (\w+):", text, re.M)]
+    ends = [s for s, _ in starts[1:]] + [len(text)]
+    return [(name, text[start:end]) for (start, name), end in zip(starts, ends)]
+
+
+@pytest.mark.parametrize("smk", sorted(p.name for p in RULES.glob("*.smk") if p.name not in WITHOUT_JOBS))
+def test_every_rule_writes_a_benchmark_named_after_it(smk):
+    blocks = _rule_blocks((RULES / smk).read_text())
+    for name, body in blocks:
+        found = re.search(r"\n    benchmark:\n        \"([^\"]+)\"", body)
+        assert found, f"{smk}: rule {name} has no benchmark:"
+        path = found.group(1)
+        assert re.fullmatch(rf"(\{{root\}}|results)/benchmarks/{name}(_.+)?\.tsv", path), (smk, name, path)

@@ -1,0 +1,34 @@
+"""Adapter: the key results under every variant of the assumptions, one output file per variant.
+
+All variants run in this one process: the models and laws are rebuilt per variant, so a variant's
+numbers are those its own job computed before, and each file is written as soon as it is done.
+"""
+import adapter
+from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, tailoring_settings
+from aeroservo.sweeps import key_results
+
+
+def variant_results(c):
+    """The key results (:func:`aeroservo.sweeps.key_results`) of one full configuration ``c``."""
+    runs = {run: (c["tailoring"][run]["design0"],
+                  tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"]))
+            for run in ("airfoil", "aircraft")}
+    study = c["weighting_study"]
+    return key_results(airfoil_from_config(c["airfoil"], c["assumptions"]),
+                       aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
+                                            tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0)),
+                       **control_settings(c["control"], c["assumptions"]), airfoil_run=runs["airfoil"],
+                       aircraft_run=runs["aircraft"], a_e=adapter.linspace(study["a_e"]), U_des=study["U_des"],
+                       U_max=study["U_max"])
+
+
+log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
+variants = snakemake.params.variants  # noqa: F821
+if len(variants) != len(snakemake.output):  # noqa: F821
+    raise ValueError(f"{len(variants)} variants for {len(snakemake.output)} output files")  # noqa: F821
+for variant, path in zip(variants, snakemake.output):  # noqa: F821
+    frame = variant_results(variant["config"])
+    frame.insert(0, "assumption_value", str(variant["value"]))
+    frame.insert(0, "assumption", variant["assumption"])
+    log.info("%s = %s -> %s:\n%s", variant["assumption"], variant["value"], path, frame.to_string())
+    adapter.write_csv(frame, path)
