@@ -37,6 +37,7 @@ verify_csv = "results/verify/report.csv"
 weighting_csv = "results/data/lqr_weighting_study.csv"
 sweep_csv = "results/data/assumption_sweep.csv"
 sweep_png = "results/figures/assumption_sweep.png"
+rulegraph_png = "results/dag/rulegraph.png"
 figure_files = []
 config = {}
 provenance = {}
@@ -226,3 +227,15 @@ if len(failing):
 else:
     display(HTML(f"<p>Every one of the {len(VERIFY)} rows passes "
                  f"({VERIFY['file'].nunique()} files).</p>"))
+
+
+# %% [markdown]
+# ## How the pipeline is built
+#
+# The rules of the Snakemake pipeline and which rule's output each one reads, from
+# `snakemake --rulegraph` (rule `rulegraph`, edge list `results/dag/rulegraph.csv`), drawn in layers
+# from the rules that need no other output (left) to this report (right). A rule stands for all
+# its jobs (every study, every design speed, every chunk).
+
+# %%
+display(HTML(image(rulegraph_png) if Path(rulegraph_png).exists() else "<p class='missing'>rulegraph.png not built</p>"))

@@ -29,6 +29,26 @@ rule claims:
         "../scripts/evaluate_claims.py"
 
 
+rule rulegraph:
+    """The pipeline's rule graph, drawn for the report (no Graphviz needed)."""
+    input:
+        script_inputs("rulegraph"),
+        "Snakefile",
+        sorted(str(p.relative_to(ROOT)) for p in (ROOT / "workflow" / "rules").glob("*.smk")),
+    output:
+        edges="results/dag/rulegraph.csv",
+        png="results/dag/rulegraph.png",
+        pdf="results/dag/rulegraph.pdf",
+    conda:
+        ENV
+    benchmark:
+        "results/benchmarks/rulegraph.tsv",
+    log:
+        "results/logs/rulegraph.log",
+    script:
+        "../scripts/rulegraph.py"
+
+
 rule report:
     input:
         script_inputs(),
@@ -42,6 +62,7 @@ rule report:
         sweep_png="results/figures/assumption_sweep.png",
         lock="environment.lock",
         images=REPORT_FIGURES,
+        rulegraph=rules.rulegraph.output.png,
     output:
         REPORT,
     params:

@@ -2,7 +2,9 @@
 
 The notebook's cell tagged ``parameters`` holds defaults; the values of this job (input paths,
 the config, provenance) are injected in a cell right after it, as papermill does. The page is
-self-contained: figures are embedded as base64 PNGs and the template loads no scripts.
+self-contained: figures are embedded as base64 PNGs and the template loads no scripts. It is
+byte-identical between two builds of one commit: cells get fixed ids (nbformat would draw random
+ones, which the HTML carries) and no execution times are recorded.
 """
 from pathlib import Path
 
@@ -13,35 +15,52 @@ from nbconvert import HTMLExporter
 
 import adapter
 
-log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
-inp = snakemake.input  # noqa: F821
-parameters = {
-    "figures_yaml": inp.figures,
-    "claims_csv": inp.claims,
-    "verify_csv": inp.verify,
-    "weighting_csv": inp.weighting,
-    "sweep_csv": inp.sweep,
-    "sweep_png": inp.sweep_png,
-    "figure_files": list(inp.images),
-    "config": dict(snakemake.params.config),  # noqa: F821
-    "provenance": {**adapter.git_state(), "lock_file": inp.lock, "lock_sha256": adapter.file_sha256(inp.lock)},
-}
 
-notebook = jupytext.read(inp.notebook)
-tagged = [i for i, cell in enumerate(notebook.cells) if "parameters" in cell.metadata.get("tags", [])]
-if len(tagged) != 1:
-    raise ValueError(f"{inp.notebook} must have exactly one cell tagged 'parameters', found {len(tagged)}")
-source = "# Parameters of this build (injected by workflow/scripts/render_report.py)\n" + "\n".join(
-    f"{name} = {value!r}" for name, value in parameters.items())
-injected = nbformat.v4.new_code_cell(source, metadata={"tags": ["injected-parameters"]})
-notebook.cells.insert(tagged[0] + 1, injected)
+def with_parameters(notebook, parameters: dict, where: str):
+    """``notebook`` with a cell assigning ``parameters`` inserted after its one ``parameters`` cell."""
+    tagged = [i for i, cell in enumerate(notebook.cells) if "parameters" in cell.metadata.get("tags", [])]
+    if len(tagged) != 1:
+        raise ValueError(f"{where} must have exactly one cell tagged 'parameters', found {len(tagged)}")
+    source = "# Parameters of this build (injected by workflow/scripts/render_report.py)\n" + "\n".join(
+        f"{name} = {value!r}" for name, value in parameters.items())
+    notebook.cells.insert(tagged[0] + 1, nbformat.v4.new_code_cell(source, metadata={"tags": ["injected-parameters"]}))
+    return notebook
 
-NotebookClient(notebook, timeout=300, kernel_name="python3", allow_errors=False,
-               resources={"metadata": {"path": str(Path.cwd())}}).execute()
 
-template = Path(inp.template).resolve().parent
-exporter = HTMLExporter(extra_template_basedirs=[str(template.parent)], template_name=template.name,
-                        exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
-html, _ = exporter.from_notebook_node(notebook, resources={"metadata": {"name": "aeroservo reproduction report"}})
-adapter.write_text(html, snakemake.output[0])  # noqa: F821
-log.info("wrote %s (%d bytes, %d figures embedded)", snakemake.output[0], len(html), html.count("data:image/png;base64"))  # noqa: F821
+def render_html(notebook_path, parameters: dict, template, cwd=".") -> str:
+    """Execute the percent-format notebook at ``notebook_path`` with ``parameters`` injected (in
+    ``cwd``) and return its HTML page, exported with the nbconvert ``template`` (its index.html.j2).
+
+    Deterministic: the same inputs give the same bytes.
+    """
+    notebook = with_parameters(jupytext.read(notebook_path), parameters, str(notebook_path))
+    for index, cell in enumerate(notebook.cells):
+        cell["id"] = f"cell-{index}"
+    NotebookClient(notebook, timeout=300, kernel_name="python3", allow_errors=False, record_timing=False,
+                   resources={"metadata": {"path": str(Path(cwd).resolve())}}).execute()
+    template = Path(template).resolve().parent
+    exporter = HTMLExporter(extra_template_basedirs=[str(template.parent)], template_name=template.name,
+                            exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
+    html, _ = exporter.from_notebook_node(notebook, resources={"metadata": {"name": "aeroservo reproduction report"}})
+    return html
+
+
+if __name__ == "__main__":  # a Snakemake job; importing this module (the tests) runs nothing
+    log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
+    inp = snakemake.input  # noqa: F821
+    build = {
+        "figures_yaml": inp.figures,
+        "claims_csv": inp.claims,
+        "verify_csv": inp.verify,
+        "weighting_csv": inp.weighting,
+        "sweep_csv": inp.sweep,
+        "sweep_png": inp.sweep_png,
+        "rulegraph_png": inp.rulegraph,
+        "figure_files": list(inp.images),
+        "config": dict(snakemake.params.config),  # noqa: F821
+        "provenance": {**adapter.git_state(), "lock_file": inp.lock, "lock_sha256": adapter.file_sha256(inp.lock)},
+    }
+    html = render_html(inp.notebook, build, inp.template)
+    adapter.write_text(html, snakemake.output[0])  # noqa: F821
+    log.info("wrote %s (%d bytes, %d figures embedded)", snakemake.output[0], len(html),  # noqa: F821
+             html.count("data:image/png;base64"))
