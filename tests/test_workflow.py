@@ -1,4 +1,5 @@
 """The pipeline as users drive it: config validation at start-up, lint, and exact reruns."""
+import os
 import shutil
 import subprocess
 import sys
@@ -76,10 +77,8 @@ def _planned_jobs(project):
 
 
 @pytest.mark.slow
-def test_src_change_reruns_exactly_the_targets_that_use_it(tmp_path):
-    project = _copy_project(tmp_path)
-    built = _run(project, "-j2")
-    assert built.returncode == 0, built.stderr
+def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
+    project = built_project
     assert _planned_jobs(project) == set()
     # the report embeds every figure and shows the claims and the verification of the data
     figure_rules = {f"fig{n:02d}" for n in range(2, 14)} | {"fig06_paper", "assumption_sweep_figure", "report"}
@@ -94,12 +93,13 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(tmp_path):
         "schematic.py": {"fig01", "verify_data", "report"},
         "tailoring.py": tailoring_products,
         "claims.py": {"claims", "report"},
+        "rulegraph.py": {"rulegraph", "report"},
         "flutter.py": set(),  # the oracle is used by tests only
     }
     for module, expected in cases.items():
         path = project / "src" / "aeroservo" / module
-        original = path.read_text()
+        original, stat = path.read_text(), path.stat()
         path.write_text(original + "\n# a change\n")
         assert _planned_jobs(project) == expected, module
         path.write_text(original)
-        _run(project, "-j2", "--touch")  # accept the restored file without recomputing
+        os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # restored as it was: nothing to rerun
