@@ -13,6 +13,9 @@ rule assumption_variants:
         # one entry per output file, in the same order
         variants=[{"assumption": name, "value": value, "config": variant}
                   for (name, _), (value, variant) in ASSUMPTION_VARIANTS.items()],
+    # the longest job of a build and on its critical path (then the sweep, its figure, the report):
+    # start it first
+    priority: 10
     conda:
         ENV
     benchmark:
