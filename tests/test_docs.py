@@ -1,0 +1,118 @@
+"""paper/model.md is the one derivation the repository cites: its table, sections and registry stay true."""
+import importlib
+import os
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+MODEL_MD = ROOT / "paper" / "model.md"
+CONFIG = ROOT / "workflow" / "config" / "config.yaml"
+REPORT = ROOT / "results" / "report" / "report.html"
+# Where citations live: code, configuration, tests, the paper's tables and the READMEs.
+CITING = [ROOT / "src", ROOT / "workflow", ROOT / "tests", ROOT / "paper", ROOT / "README.md", ROOT / "Snakefile"]
+SUFFIXES = {".py", ".smk", ".yaml", ".yml", ".csv", ".md", ".j2", ""}
+# Citations of notes that are not in the repository (a user cannot follow them).
+OUTSIDE = re.compile(r"notes\s*§|notes,? sections?\s*\d|notes/model\.md|shared/notes|\.\./shared", re.I)
+CITATION = re.compile(r"paper/model\.md`*\s+§(\d+(?:\.\d+)?)")
+
+
+def _text_files():
+    for base in CITING:
+        paths = [base] if base.is_file() else sorted(p for p in base.rglob("*") if p.is_file())
+        for path in paths:
+            if path.suffix in SUFFIXES and "__pycache__" not in path.parts:
+                yield path
+
+
+def _sections() -> set[str]:
+    """Section numbers of model.md headings, e.g. {"1", ..., "16", "16.1", ...}."""
+    return set(re.findall(r"^#{2,3} §(\d+(?:\.\d+)?)\b", MODEL_MD.read_text(), flags=re.M))
+
+
+def equation_table() -> list[dict]:
+    """Rows of model.md's equation -> function table (between its two marker comments)."""
+    text = MODEL_MD.read_text()
+    body = text.split("<!-- equation-table:start -->", 1)[1].split("<!-- equation-table:end -->", 1)[0]
+    lines = [line for line in body.strip().splitlines() if line.startswith("|")]
+    header = [cell.strip() for cell in lines[0].strip("|").split("|")]
+    return [dict(zip(header, (cell.strip() for cell in line.strip("|").split("|")))) for line in lines[2:]]
+
+
+def _resolve(dotted: str):
+    """Import the longest module prefix of ``dotted`` and follow the remaining attributes."""
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:cut]))
+        except ModuleNotFoundError:
+            continue
+        for name in parts[cut:]:
+            obj = getattr(obj, name)
+        return obj
+    raise ModuleNotFoundError(dotted)
+
+
+def test_every_function_of_the_equation_table_exists():
+    rows = equation_table()
+    assert len(rows) >= 15
+    for row in rows:
+        names = re.findall(r"`([\w.]+)`", row["functions"])
+        assert names, row
+        for dotted in names:
+            assert dotted.startswith("aeroservo."), dotted
+            _resolve(dotted)  # raises AttributeError / ModuleNotFoundError naming it
+
+
+def test_the_table_names_each_equation_of_the_paper():
+    cited = set()
+    for row in equation_table():
+        for lo, hi in re.findall(r"(\d+)(?:[–-](\d+))?", row["paper"]) if row["paper"].startswith("Eq") else []:
+            cited.update(range(int(lo), int(hi or lo) + 1))
+    assert set(range(1, 24)) <= cited, sorted(set(range(1, 24)) - cited)
+
+
+def test_every_assumption_has_its_section_with_the_configured_confidence():
+    assumptions = yaml.safe_load(CONFIG.read_text())["assumptions"]
+    text = MODEL_MD.read_text()
+    for name, entry in assumptions.items():
+        match = re.search(rf"^### §16\.\d+ `{re.escape(name)}`\n(.*?)(?=^#)", text, flags=re.M | re.S)
+        assert match, f"paper/model.md has no §16 subsection for assumption {name}"
+        confidence = re.search(r"Confidence: (\w+)\.", match.group(1))
+        assert confidence and confidence.group(1) == entry["confidence"], name
+
+
+def test_no_citation_points_outside_the_repository():
+    found = []
+    for path in _text_files():
+        if path == Path(__file__).resolve():
+            continue
+        for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
+            if OUTSIDE.search(line):
+                found.append(f"{path.relative_to(ROOT)}:{number}: {line.strip()[:100]}")
+    assert not found, "cite paper/model.md §N instead:\n" + "\n".join(found)
+
+
+def test_every_model_md_citation_names_an_existing_section():
+    sections = _sections()
+    assert {str(n) for n in range(1, 20)} <= sections
+    bad = []
+    for path in _text_files():
+        for number in CITATION.findall(path.read_text(errors="replace")):
+            if number not in sections:
+                bad.append(f"{path.relative_to(ROOT)}: §{number}")
+    assert not bad, bad
+
+
+def test_the_report_links_to_the_model_and_shows_its_table():
+    if not REPORT.exists():
+        if os.environ.get("CI"):
+            pytest.fail("CI runs the pipeline before the tests, but results/report/report.html is missing")
+        pytest.skip("needs a built report: run `.venv/bin/snakemake -j2` first")
+    page = REPORT.read_text()
+    assert 'href="../../paper/model.md"' in page
+    for row in equation_table():
+        for dotted in re.findall(r"`([\w.]+)`", row["functions"]):
+            assert dotted in page, dotted
