@@ -21,7 +21,7 @@ HP = Airfoil(mu=20.0, a=-0.2, c=0.9, x_alpha=0.1, r_alpha_sq=0.24, x_beta=0.0, r
 
 
 # ------------------------------------------------------------------------------------------
-# The paper's airfoil (Edwards / Karpel), model.md §7
+# The paper's airfoil (Edwards / Karpel), paper/model.md §17
 # ------------------------------------------------------------------------------------------
 
 def test_default_airfoil_flap_held():
@@ -94,7 +94,7 @@ def test_invalid_flap_raises(bad):
 
 
 def test_aerodynamic_matrix_agrees_with_section_loads():
-    """Two implementations of model.md §3: ours (written out) and the models' load matrices."""
+    """Two implementations of paper/model.md §4: ours (written out) and the models' load matrices."""
     for a, c, k in [(-0.4, 0.6, 0.23), (0.1, 0.8, 1.3), (-0.7, 0.3, 0.05)]:
         s = aeroservo.section_loads(a, c)
         C = aeroservo.theodorsen_function(k)
@@ -182,7 +182,7 @@ def test_hodges_pierce_section_against_brute_force():
     assert smin < 1e-6  # the brute force really found a singular point
     assert r.speed == pytest.approx(U_bf, rel=1e-5)
     assert r.reduced_frequency == pytest.approx(k_bf, rel=1e-5)
-    # and the divergence speed of this section is sqrt(8) omega_theta b (model.md §7)
+    # and the divergence speed of this section is sqrt(8) omega_theta b (paper/model.md §17)
     assert HP.divergence_speed * HP.omega_h / HP_OMEGA_THETA == pytest.approx(np.sqrt(8.0), rel=1e-12)
     # the flutter found lies below divergence, at ~0.65 omega_theta
     assert r.speed < HP.divergence_speed

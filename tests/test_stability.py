@@ -36,7 +36,7 @@ def test_default_airfoil_flutter_within_1_percent_of_exact_theodorsen(a_e):
 
 
 def test_default_airfoil_matches_the_reference_table():
-    # notes/model.md section 7 (computed independently when the project started)
+    # paper/model.md §17 (computed independently when the project started)
     table = {-0.6: (6.01, np.inf), -0.5: (5.92, np.inf), -0.4: (6.01, 14.14), -0.3: (6.37, 10.00),
              -0.2: (7.23, 8.16), -0.1: (8.98, 7.07), 0.0: (12.56, 6.32)}
     for a_e, (flutter, divergence) in table.items():
@@ -91,7 +91,7 @@ def test_crossings_are_located_to_1e_6(model):
 
 
 def test_body_freedom_flutter_without_tail_comes_first_and_tail_suppresses_it():
-    # notes/model.md section 11: body-freedom flutter near 0.25 omega_h at 5.67 (a_e = -0.4)
+    # paper/model.md §17: body-freedom flutter near 0.25 omega_h at 5.67 (a_e = -0.4)
     no_tail = stability_boundaries(Aircraft(tail_ratio=0.0), 15.0)
     first = no_tail.crossings[0]
     assert first.kind == "flutter" and first.U == pytest.approx(5.66, abs=0.02)

@@ -115,7 +115,7 @@ def test_history_has_the_documented_columns(short_run):
 def test_first_objective_speed_is_7(short_run):
     h = short_run.history
     assert h.loc[0, "objective_U [-]"] == 7.0
-    # F_s(6) < 0 at the start (notes section 10: -0.14); at 7 the index is positive although
+    # F_s(6) < 0 at the start (paper/model.md §17: -0.136); at 7 the index is positive although
     # the point itself is stable: the flutter hump (6.35, 6.76) lies between 6 and 7
     assert h.loc[0, "F_s(U=6) [-]"] == pytest.approx(-0.136, abs=5e-3)
     assert h.loc[0, "F_s(U=7) [-]"] > 0 > h.loc[0, "sigma_max(U=7) [1/s]"]

@@ -4,7 +4,7 @@ import pytest
 
 from aeroservo.theodorsen import JONES_WAGNER, WagnerApproximation, section_loads, t_functions, theodorsen_function
 
-# Values at c = 0.6, a = -0.4 (notes/model.md section 3, from Theodorsen's formulas).
+# Values at c = 0.6, a = -0.4 (paper/model.md §17, from Theodorsen's formulas).
 TABULATED = dict(T1=-0.072956, T2=-0.108971, T3=-0.021994, T4=-0.447295, T5=-0.609673, T7=0.013462,
                  T8=0.097710, T9=0.174792, T10=1.727295, T11=0.934541, T12=0.039951, T13=0.029747,
                  T14=-0.0575)

@@ -1,5 +1,7 @@
 """LQR control laws for the models (Eqs. 7-12) and what the paper plots from them.
 
+Derivation: paper/model.md §9-§11 (the paper's Eqs. 7-12).
+
 The model's state space is in seconds. The weights Q and R of the quadratic cost are not
 unit-free: the paper's Q = I, R = 1 weigh angles in rad and rates in rad per *time unit*,
 and integrate over that time unit. ``weighting`` names the reading (an assumption of the

@@ -3,7 +3,7 @@
 The state-space models (:mod:`aeroservo.models`) replace Theodorsen's C(k) by R. T. Jones'
 two-lag Wagner approximation. This module is the independent check: it writes the harmonic
 (frequency-domain) equations of motion of the section directly from Theodorsen's formulas
-(``shared/notes/model.md`` §3, NACA Rep. 496) with the exact C(k) from Hankel functions, and
+(paper/model.md §4, NACA Rep. 496) with the exact C(k) from Hankel functions, and
 solves them with the k-method. It deliberately does *not* call
 :func:`aeroservo.theodorsen.section_loads` or the models' assembly, so an error there shows up
 as a disagreement with this oracle. Only :func:`~aeroservo.theodorsen.t_functions` and
@@ -131,7 +131,7 @@ class ExactFlutterResult:
 
 
 # --------------------------------------------------------------------------------------------
-# Frequency-domain matrices, written out from model.md §3 (independent of section_loads)
+# Frequency-domain matrices, written out from paper/model.md §4 (independent of section_loads)
 # --------------------------------------------------------------------------------------------
 
 
@@ -159,7 +159,7 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
 
     Notes
     -----
-    With ``d/dt = i omega`` and ``omega = k U / b``, model.md §3 gives (``D = i k``,
+    With ``d/dt = i omega`` and ``omega = k U / b``, paper/model.md §4 gives (``D = i k``,
     ``D**2 = -k**2``; ``q3`` the 3/4-chord upwash ``Q / U``)::
 
         q3      = alpha + D h + (1/2 - a) D alpha + T10/pi beta + T11/(2 pi) D beta

@@ -1,5 +1,7 @@
 """Steady-state LQR, controllability and SISO zeros at matrix level.
 
+Derivation: paper/model.md §9-§10 (the paper's Eqs. 7-12).
+
 The functions here know nothing about wings: they take state-space matrices
 of ``x' = A x + B u`` (time in seconds) and return small result objects.
 

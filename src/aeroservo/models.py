@@ -1,5 +1,7 @@
 """Structural models: the three-DOF airfoil and the four-DOF pitching aircraft.
 
+Derivation: paper/model.md §2-§8 (the paper's Eqs. 1 and 4-6).
+
 Both models produce the paper's state-space form (Eq. 6) ``x' = A(U) x + B u`` with time in
 seconds, ``u = beta_c`` the commanded flap angle [rad], and the nondimensional airspeed
 ``U = U / (b omega_h)``. Because every aerodynamic term is a monomial in ``U/b``, the
@@ -308,7 +310,7 @@ class Airfoil:
         _check_choice("lag_realisation", self.lag_realisation, LAG_REALISATIONS)
         _check(isinstance(self.wagner, WagnerApproximation), "wagner", self.wagner, "a WagnerApproximation")
 
-    # -- mass properties about the design shear centre (fixed about mid-chord, notes §2) --
+    # -- mass properties about the design shear centre (fixed about mid-chord, paper/model.md §2) --
     @property
     def x_cg(self) -> float:
         """Centre of gravity [semichords from mid-chord]."""

@@ -1,5 +1,7 @@
 """Optimal sensitivity derivatives of the closed-loop stability index (Eqs. 15-23).
 
+Derivation: paper/model.md §13 (the paper's Eqs. 17-23).
+
 The integrated design of the paper changes parameters ``p`` of the structure (shear
 centre ``a_e``, wing position ``x_bar``) and of the control synthesis (design airspeed
 ``U_des``, pitch weight ``Q_theta``). For every design the steady-state LQR law

@@ -1,5 +1,7 @@
 """Flutter and divergence boundaries, and the stability index of Eq. 15.
 
+Derivation: paper/model.md §11-§12 (the paper's Eqs. 15-16).
+
 Crossings are found algebraically, not by sampling: ``A(U) = A0 + U A1 + U**2 A2`` has a
 real eigenvalue at zero where ``det A(U) = 0`` (divergence) and a pair ``±i omega`` where
 its bialternate sum ``2A(U) ⊙ I`` (eigenvalues ``lambda_i + lambda_j``, i < j) is singular

@@ -1,5 +1,7 @@
 """The integrated design cycle of Eqs. 13-14: sequential linear programming on stability indices.
 
+Derivation: paper/model.md §14 (the paper's Eqs. 13-14).
+
 One design cycle, for the current design ``p`` (structure and control-synthesis parameters):
 
 1. synthesise the LQR law at ``U_des`` and evaluate the stability index ``F_sj`` and its

@@ -1,5 +1,7 @@
 """Incompressible unsteady aerodynamics of a typical section with a trailing-edge flap.
 
+Derivation: paper/model.md §4 (the loads) and §5 (the paper's Eqs. 2-3).
+
 Everything here is aerodynamics alone, in semichord units: Theodorsen's geometric
 T-functions, the exact lift-deficiency function C(k), R. T. Jones' two-term Wagner
 approximation and the load coefficient matrices that the structural models assemble.

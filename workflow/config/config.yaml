@@ -35,19 +35,19 @@ assumptions:
     value: fixed_stiffness
     alternatives: [fixed_frequency]
     field: airfoil.stiffness_convention
-    source: "Paper: mass properties fixed about mid-chord as a_e moves. Only a fixed K_alpha makes the open-loop flutter speed rise as a_e moves aft from -0.4, which the paper's Fig. 7 narrative requires (notes/model.md section 2)."
+    source: "Paper: mass properties fixed about mid-chord as a_e moves. Only a fixed K_alpha makes the open-loop flutter speed rise as a_e moves aft from -0.4, which the paper's Fig. 7 narrative requires (paper/model.md §16.2)."
     confidence: medium
   actuator_damping:
     value: 0.7
     alternatives: [0.3, 1.0]
     field: airfoil.actuator_damping
-    source: "Not stated; Eq. 5 only fixes the 300 rad/s frequency. Must be > 0 so that open-loop actuator poles are off the imaginary axis; it barely changes the LQR cost (notes section 3)."
+    source: "Not stated; Eq. 5 only fixes the 300 rad/s frequency. Must be > 0 so that open-loop actuator poles are off the imaginary axis; it barely changes the LQR cost (paper/model.md §16.3)."
     confidence: low
   time_unit:
     value: seconds
     alternatives: [omega_h]
     field: time_unit
-    source: "The paper gives alpha_e_dot(0) in rad/s and uses F_s < 0 as stability, which only works with eigenvalues in 1/s (notes section 5)."
+    source: "The paper gives alpha_e_dot(0) in rad/s and uses F_s < 0 as stability, which only works with eigenvalues in 1/s (paper/model.md §12)."
     confidence: high
   lag_realisation:
     value: minimal
@@ -65,7 +65,7 @@ assumptions:
     value: 1.0
     alternatives: [0.5, 2.0, 5.0]
     field: aircraft.body_mass_ratio
-    source: "Not stated; the paper gives only the radius of gyration 10. Equal to the wing mass is the natural reading (notes section 6)."
+    source: "Not stated; the paper gives only the radius of gyration 10. Equal to the wing mass is the natural reading (paper/model.md §16.7)."
     confidence: low
   tail_aerodynamics:
     value: unsteady
@@ -77,7 +77,7 @@ assumptions:
     value: omega_h
     alternatives: [seconds]
     field: control.weighting
-    source: "Paper: Q = I, R = 1 without units. Read in time omega_h t (rates divided by omega_h, cost integrated over omega_h t, X0 in the same units), the closed loop designed at 6 extends the airfoil's envelope near a_e = -0.2 and the aircraft's cost map has a second ridge at U_des 7-8, as the paper says; read in seconds, neither happens (see the weighting study in the README)."
+    source: "Paper: Q = I, R = 1 without units. Read in time omega_h t (rates divided by omega_h, cost integrated over omega_h t, X0 in the same units), the closed loop designed at 6 extends the airfoil's envelope near a_e = -0.2 and the aircraft's cost map has a second ridge at U_des 7-8, as the paper says; read in seconds, neither happens (paper/model.md §16.9)."
     confidence: medium
   tailoring_objective_rule:
     value: interval
