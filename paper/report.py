@@ -20,8 +20,9 @@
 # paper's quantitative statements about it with the project's value and a verdict, and where the
 # figure comes from (Snakemake rules, `src/aeroservo` functions, data files). Then the evidence
 # for the LQR weighting convention, how far each unstated assumption moves the key results, the
-# configuration of this build, and at the end the reconstruction's assumptions and the check of
-# this build's data against the committed references.
+# configuration of this build, and at the end the model's equations with the functions that
+# compute them, the reconstruction's assumptions and the check of this build's data against the
+# committed references. The model is derived in `paper/model.md` in the repository.
 #
 # Verdicts: **reproduced** (holds within the tolerance stated in `aeroservo.claims`),
 # **qualitatively** (the feature is there, its size or place is not), **not** (absent or
@@ -37,6 +38,7 @@ verify_csv = "results/verify/report.csv"
 weighting_csv = "results/data/lqr_weighting_study.csv"
 sweep_csv = "results/data/assumption_sweep.csv"
 sweep_png = "results/figures/assumption_sweep.png"
+model_md = "paper/model.md"
 figure_files = []
 config = {}
 provenance = {}
@@ -196,10 +198,34 @@ display(HTML("<details><summary>workflow/config/config.yaml (validated, defaults
 
 
 # %% [markdown]
+# ## The model: each equation of the paper and the function that computes it
+#
+# From the table in `paper/model.md` §18; the derivation of each row is in the section named in
+# its last column.
+
+# %%
+# The page sits at results/report/, so the repository file is two folders up.
+MODEL_LINK = '<a href="../../paper/model.md">paper/model.md</a>'
+
+
+def equation_table(path: str) -> pd.DataFrame:
+    """The rows between model.md's equation-table markers, as text cells (backticks dropped)."""
+    body = Path(path).read_text().split("<!-- equation-table:start -->", 1)[1]
+    body = body.split("<!-- equation-table:end -->", 1)[0]
+    rows = [[cell.strip().replace("`", "") for cell in line.strip().strip("|").split("|")]
+            for line in body.strip().splitlines() if line.startswith("|")]
+    return pd.DataFrame(rows[2:], columns=rows[0])
+
+
+display(HTML(f"<p>Derivation, units and every reconstructed choice: {MODEL_LINK}.</p>"
+             + table(equation_table(model_md))))
+
+# %% [markdown]
 # ## Assumptions
 #
 # Every choice the paper leaves open is a named entry under `assumptions:` in
-# `workflow/config/config.yaml`; these are the values this build used.
+# `workflow/config/config.yaml`; these are the values this build used. What each one means and
+# why it was chosen: `paper/model.md` §16.
 
 # %%
 assumptions = pd.DataFrame([

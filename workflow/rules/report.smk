@@ -32,6 +32,7 @@ rule report:
         script_inputs(),
         notebook="paper/report.py",
         figures="paper/figures.yaml",
+        model="paper/model.md",
         template="paper/report_template/index.html.j2",
         claims="results/claims.csv",
         verify=VERIFY_REPORT["report_csv"],
