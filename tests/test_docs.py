@@ -103,6 +103,8 @@ def test_every_model_md_citation_names_an_existing_section():
         for number in CITATION.findall(path.read_text(errors="replace")):
             if number not in sections:
                 bad.append(f"{path.relative_to(ROOT)}: §{number}")
+    own = re.findall(r"§(\d+(?:\.\d+)?)", MODEL_MD.read_text())
+    bad += [f"paper/model.md: §{number}" for number in own if number not in sections]
     assert not bad, bad
 
 
