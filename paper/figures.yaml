@@ -137,8 +137,8 @@ figures:
     images: [results/figures/fig08.png]
     caption: >
       Open-loop poles and the h̃ and α_e channel zeros of the section against airspeed, (a) at
-      a_e = −0.4 and (b) at the final tailored design (a_e = −0.223; the paper's panel b is at
-      −0.2).
+      a_e = −0.4 and (b) at the final tailored design, whose a_e the panel title gives (the
+      paper's panel b is at −0.2).
     paper: >
       The structural change removes the flutter problem: in panel b the troublesome mode is
       stable and the α_e zero has moved far into the left half-plane, away from the pole.

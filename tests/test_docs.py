@@ -9,6 +9,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 MODEL_MD = ROOT / "paper" / "model.md"
+FIGURES_YAML = ROOT / "paper" / "figures.yaml"
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
 REPORT = ROOT / "results" / "report" / "report.html"
 # Where citations live: code, configuration, tests, the paper's tables and the READMEs.
@@ -118,3 +119,25 @@ def test_the_report_links_to_the_model_and_shows_its_table():
     for row in equation_table():
         for dotted in re.findall(r"`([\w.]+)`", row["functions"]):
             assert dotted in page, dotted
+
+
+def _config_numbers(node) -> set[float]:
+    """Every number in the configuration: values, and numbers inside strings such as "8-9"."""
+    if isinstance(node, dict):
+        return set().union(*(_config_numbers(k) | _config_numbers(v) for k, v in node.items()))
+    if isinstance(node, list):
+        return set().union(set(), *(_config_numbers(v) for v in node))
+    if isinstance(node, (int, float)) and not isinstance(node, bool):
+        return {abs(float(node))}
+    if isinstance(node, str):
+        return {float(n) for n in re.findall(r"\d+(?:\.\d+)?", node)}
+    return set()
+
+
+def test_figure_captions_quote_only_configured_numbers():
+    """A caption describes the project's figure; a result quoted there would go stale unseen."""
+    allowed = _config_numbers(yaml.safe_load(CONFIG.read_text()))
+    for figure in yaml.safe_load(FIGURES_YAML.read_text())["figures"]:
+        caption = figure["caption"].replace("log₁₀", "")
+        stray = [n for n in re.findall(r"\d+(?:\.\d+)?", caption) if float(n) not in allowed]
+        assert not stray, f"{figure['id']} caption quotes {stray}, which the configuration does not set"
