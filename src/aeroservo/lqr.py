@@ -832,13 +832,13 @@ def cost_grid_from_coefficients(
     Parameters
     ----------
     A0_stack, A1_stack, A2_stack : array_like, shape (M, n, n)
-        Polynomial coefficients of ``A(U)`` per design [1/s], [1/m], [s/m**2].
+        Polynomial coefficients of ``A(U)`` per design [1/time unit; the caller's time].
     B_stack : array_like, shape (M, n, m) or (n, m)
         Input matrix per design (or shared).
     C, Q, R
         As in :func:`lqr_solve`, shared by all points.
     U_values : array_like, shape (K,)
-        Airspeeds [m/s].
+        Airspeeds at which ``A(U)`` is evaluated (the models' ``U/(b omega_h)`` [-]).
     X0 : array_like, shape (n,)
         Initial state of the cost [state units].
     workers : int, optional
