@@ -1,8 +1,8 @@
-"""Committed references and the verification of a rebuild against them.
+"""Committed references, and the verification of a rebuild against them.
 
 The references (results/reference/data/) and the tolerance table are checked on their own; the
-verification is exercised on copies (never on the repository's own references), once through the
-script and once through the real `snakemake verify` target on a copy of the built project.
+verification is exercised on copies (never on the repository's own references), through the
+command and through the real `snakemake verify` target on a copy of the built project.
 """
 import os
 import shutil
@@ -13,14 +13,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
-import accept_references
-import verify_references
-from aeroservo import verify
+from aeroservo import cli, verify
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"
 TOLERANCES = REFERENCE / "tolerances.csv"
+DECLARED = ROOT / "results" / "verify" / "declared.txt"
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 IN_CI = bool(os.environ.get("CI"))
 # a column whose tolerance is tight (rtol 1e-10) and whose values are finite floats
@@ -28,18 +28,16 @@ PERTURBED_FILE, PERTURBED_COLUMN = "fig02_boundaries.csv", "U_flutter [-]"
 
 
 def _references():
-    return verify_references.read_csv_tree(REFERENCE / "data")
+    return {path.name: cli.read_table(path) for path in sorted((REFERENCE / "data").glob("*.csv"))}
 
 
 def _tolerances():
-    table, warning = verify_references.read_tolerances(TOLERANCES)
-    assert not warning, warning
-    return verify.validate_tolerances(table)
+    return cli.read_tolerances(TOLERANCES)
 
 
 def _require_build():
     """Skip (outside CI) when the pipeline has not been run in this checkout."""
-    needed = [ROOT / "results" / "data", ROOT / "results" / "verify" / "report.csv"]
+    needed = [ROOT / "results" / "data", DECLARED]
     missing = [str(p.relative_to(ROOT)) for p in needed if not p.exists()]
     if missing:
         if IN_CI:
@@ -82,73 +80,151 @@ def _perturbed_reference_copy(tmp_path, factor):
     return copy, row
 
 
-def test_perturbed_reference_fails_naming_file_and_column(tmp_path):
+def _verify_against(reference, capsys, *extra):
+    """`aeroservo verify` of the committed references (as rebuilt data) against ``reference``."""
+    declared = [str(path) for path in sorted((REFERENCE / "data").glob("*.csv"))]
+    status = cli.main(["verify", "--data", str(REFERENCE / "data"), "--reference", str(reference), *extra, *declared])
+    return status, capsys.readouterr().out
+
+
+def test_perturbed_reference_fails_naming_file_and_column(tmp_path, capsys):
     reference, row = _perturbed_reference_copy(tmp_path, 1 + 1e-6)  # far outside rtol = 1e-10
-    status = verify_references.run(data_dir=REFERENCE / "data", reference_dir=reference,
-                                   report_path=tmp_path / "verify" / "report.txt")
+    status, out = _verify_against(reference, capsys, "--report-csv", str(tmp_path / "report.csv"))
     assert status == 1
-    report = pd.read_csv(tmp_path / "verify" / "report.csv", keep_default_na=False)
+    report = pd.read_csv(tmp_path / "report.csv", keep_default_na=False)
     failing = report[report["status"] != verify.STATUS_PASS]
     assert failing[["file", "column", "status"]].values.tolist() == [[PERTURBED_FILE, PERTURBED_COLUMN, "fail"]]
-    text = (tmp_path / "verify" / "report.txt").read_text()
-    assert f"CSV line {row + 2}" in text and "reference verification FAILED" in text
+    assert f"CSV line {row + 2}" in out and "reference verification FAILED" in out
 
 
-def test_perturbation_within_tolerance_passes(tmp_path):
+def test_perturbation_within_tolerance_passes(tmp_path, capsys):
     reference, _ = _perturbed_reference_copy(tmp_path, 1 + 1e-12)  # inside rtol = 1e-10
-    status = verify_references.run(data_dir=REFERENCE / "data", reference_dir=reference,
-                                   report_path=tmp_path / "verify" / "report.txt")
-    assert status == 0, (tmp_path / "verify" / "report.txt").read_text()
+    status, out = _verify_against(reference, capsys)
+    assert status == 0, out
 
 
-def test_accepting_shows_the_change_and_writes_nothing_without_consent(tmp_path, capsys, monkeypatch):
-    reference, _ = _perturbed_reference_copy(tmp_path, 1 + 1e-6)
-    before = (reference / "data" / PERTURBED_FILE).read_bytes()
-    monkeypatch.setattr(sys.stdin, "isatty", lambda: False)
-    status = accept_references.main(["--data", str(REFERENCE / "data"), "--reference", str(reference)])
-    out = capsys.readouterr().out
-    assert status == 1
-    assert PERTURBED_FILE in out and PERTURBED_COLUMN in out and "values change beyond tolerance" in out
-    assert (reference / "data" / PERTURBED_FILE).read_bytes() == before
-
-
-def test_rebuilt_data_match_the_references():
+def test_rebuilt_data_match_the_references(capsys):
     """The data of the last build in this checkout (CI: the fresh build) are within tolerance."""
     _require_build()
-    report, text = verify_references.verify_trees(ROOT / "results" / "data", REFERENCE, TOLERANCES)
-    assert verify.report_passed(report), text
+    status = cli.main(["verify", "--data", str(ROOT / "results" / "data"), "--reference", str(REFERENCE),
+                       "--declared", str(DECLARED)])
+    out = capsys.readouterr().out
+    assert status == 0, out
 
 
-def _copy_built_project(tmp_path):
-    """The project with its built results/, modification times kept, so nothing is rebuilt."""
-    for name in ("Snakefile", "workflow", "src", "paper", "environment.lock", "results"):
-        source = ROOT / name
-        target = tmp_path / name
+# ---------------------------------------------------------------------------
+# The snakemake targets, on copies of the project
+# ---------------------------------------------------------------------------
+
+
+def _copy_project(tmp_path, with_results):
+    """The project; with the built results/ (modification times kept, so nothing is rebuilt)."""
+    names = ["Snakefile", "workflow", "src", "paper", "environment.lock"] + (["results"] if with_results else [])
+    for name in names:
+        source, target = ROOT / name, tmp_path / name
         if source.is_dir():
-            shutil.copytree(source, target, ignore=shutil.ignore_patterns("__pycache__", "provenance"))
+            shutil.copytree(source, target, ignore=shutil.ignore_patterns("__pycache__", "provenance", "benchmarks"))
         else:
             shutil.copy2(source, target)
+    if not with_results:
+        shutil.copytree(REFERENCE, tmp_path / "results" / "reference")
     return tmp_path
 
 
-def _verify(project):
-    return subprocess.run(SNAKEMAKE + ["-j1", "verify", "--forcerun", "verify_data"], cwd=project,
-                          capture_output=True, text=True, timeout=600)
+def _snakemake(project, *args):
+    return subprocess.run(SNAKEMAKE + ["-j1", *args], cwd=project, capture_output=True, text=True, timeout=600)
 
 
-def test_verify_target_passes_untouched_and_fails_on_a_perturbed_reference(tmp_path):
+def _planned(result):
+    """Rule names of the jobs a dry run lists."""
+    return {line.split()[1].rstrip(":") for line in (result.stdout + result.stderr).splitlines()
+            if line.startswith(("rule ", "localrule "))}
+
+
+def _plan_files(result):
+    """(inputs of rule `all`, outputs of every other job) of a dry run."""
+    targets, outputs, rule = set(), set(), None
+    for line in (result.stdout + result.stderr).splitlines():
+        if line.startswith(("rule ", "localrule ")):
+            rule = line.split()[1].rstrip(":")
+        elif line.startswith("    input: ") and rule == "all":
+            targets.update(line.split(": ", 1)[1].split(", "))
+        elif line.startswith("    output: ") and rule != "all":
+            outputs.update(line.split(": ", 1)[1].split(", "))
+    return targets, outputs
+
+
+@pytest.fixture(scope="module")
+def built_copy(tmp_path_factory):
     _require_build()
-    project = _copy_built_project(tmp_path)
-    untouched = _verify(project)
+    return _copy_project(tmp_path_factory.mktemp("built"), with_results=True)
+
+
+def test_verify_target_compares_what_is_on_disk_now(built_copy):
+    untouched = _snakemake(built_copy, "verify")
     assert untouched.returncode == 0, untouched.stdout[-3000:] + untouched.stderr[-3000:]
     assert "reference verification PASSED" in untouched.stdout
-
-    path = project / "results" / "reference" / "data" / PERTURBED_FILE
+    # an edit that keeps the file's modification time still fails: verify reads the bytes every time
+    path = built_copy / "results" / "data" / PERTURBED_FILE
+    saved = built_copy / "saved.csv"
+    shutil.copy2(path, saved)
     table = pd.read_csv(path, float_precision="round_trip")
     table.loc[0, PERTURBED_COLUMN] *= 1 + 1e-6
     table.to_csv(path, index=False, float_format="%.15g")
-    perturbed = _verify(project)
-    assert perturbed.returncode != 0
-    failing = [line for line in perturbed.stdout.splitlines() if line.startswith("fail ")]
-    assert len(failing) == 1 and PERTURBED_FILE in failing[0] and PERTURBED_COLUMN in failing[0], perturbed.stdout[-3000:]
-    assert "verify: FAILED" in perturbed.stderr
+    shutil.copystat(saved, path)  # touch -r
+    edited = _snakemake(built_copy, "verify")
+    shutil.copy2(saved, path)
+    assert edited.returncode != 0
+    failing = [line for line in edited.stdout.splitlines() if line.startswith("fail ")]
+    assert len(failing) == 1 and PERTURBED_FILE in failing[0] and PERTURBED_COLUMN in failing[0], edited.stdout[-3000:]
+    assert "verify: FAILED" in edited.stdout + edited.stderr
+
+
+def test_a_missing_data_file_is_rebuilt(built_copy):
+    data = built_copy / "results" / "data"
+    study_file = built_copy / "results" / "studies" / "seconds_weighting" / "data" / "fig07_airfoil_history.csv"
+    saved = {path: path.read_bytes() for path in (data / "fig05_cost.csv", study_file)}
+    stats = {path: path.stat() for path in saved}
+    for path in saved:
+        path.unlink()
+    planned = _planned(_snakemake(built_copy, "-n"))
+    for path, content in saved.items():  # put them back as they were, modification times included
+        path.write_bytes(content)
+        os.utime(path, ns=(stats[path].st_atime_ns, stats[path].st_mtime_ns))
+    assert {"cost_grid", "airfoil_tailoring"} <= planned, planned
+    # `snakemake verify` rebuilds a missing data file first (the cheapest: Fig. 1's geometry), then passes
+    (data / "fig01_geometry.csv").unlink()
+    rebuilt = _snakemake(built_copy, "verify")
+    assert rebuilt.returncode == 0, rebuilt.stdout[-3000:] + rebuilt.stderr[-3000:]
+    assert "fig01" in _planned(rebuilt) and "reference verification PASSED" in rebuilt.stdout
+
+
+def test_a_negative_tolerance_fails_verify_but_not_the_default_build(built_copy):
+    tolerances = built_copy / "results" / "reference" / "tolerances.csv"
+    original = tolerances.read_text()
+    tolerances.write_text(original.replace(",1e-10,", ",-1e-10,", 1))
+    try:
+        recorded = _snakemake(built_copy, "results/verify/report.csv")  # rule verify_data
+        failed = _snakemake(built_copy, "verify")
+    finally:
+        tolerances.write_text(original)
+    assert recorded.returncode == 0, recorded.stderr[-3000:]
+    report = pd.read_csv(built_copy / "results" / "verify" / "report.csv", keep_default_na=False)
+    assert report["status"].tolist() == [verify.STATUS_INVALID_TOLERANCES]
+    assert failed.returncode != 0
+    assert "tolerances.csv" in failed.stdout and "must be a finite number >= 0" in failed.stdout
+    assert "Traceback" not in failed.stdout + failed.stderr
+
+
+def test_every_data_file_the_dag_writes_is_a_default_target(tmp_path):
+    """Snakemake leaves a missing intermediate file missing when everything after it is up to date,
+    so every data file must be requested (a study whose Fig. 8 needs Fig. 7's table included)."""
+    project = _copy_project(tmp_path, with_results=False)
+    study = {"description": "poles and zeros only", "base": "airfoil", "products": ["pole_zero"], "overrides": {}}
+    (project / "workflow" / "studies" / "zeros_only.yaml").write_text(yaml.safe_dump(study))
+    result = _snakemake(project, "-n", "--forceall")
+    assert result.returncode == 0, result.stderr[-3000:]
+    targets, outputs = _plan_files(result)
+    data = {path for path in outputs if "/data/" in path}
+    assert "results/studies/zeros_only/data/fig07_airfoil_history.csv" in data
+    assert data <= targets, sorted(data - targets)

@@ -1,25 +1,18 @@
-"""Tests of the reference verification: aeroservo.verify and its adapter scripts."""
+"""The comparison (aeroservo.verify, pure) and the command around it (aeroservo.cli verify|accept)."""
 
 from __future__ import annotations
 
-import os
-import runpy
-import shutil
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from aeroservo import verify
+from aeroservo import cli, verify
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
-SCRIPTS_DIR = REPO_ROOT / "workflow" / "scripts"
-VERIFY_SCRIPT = SCRIPTS_DIR / "verify_references.py"
-ACCEPT_SCRIPT = SCRIPTS_DIR / "accept_references.py"
 
 DIVERGENCE = "fig02a_divergence.csv"
 FLUTTER = "fig05a_flutter.csv"
@@ -234,40 +227,41 @@ def test_integer_and_nullable_columns_compare_numerically():
     assert changed.iloc[0]["status"] == verify.STATUS_FAIL
 
 
-def test_missing_and_unreferenced_files():
+def test_declared_files_missing_unreferenced_and_orphaned():
     reference = reference_tables()
     rebuilt = copied(reference)
-    del rebuilt[FLUTTER]
-    rebuilt["fig99_new.csv"] = pd.DataFrame({"x [-]": [1.0]})
-    rebuilt["fig98_absent.csv"] = None  # None means "no such file", like an absent key
+    rebuilt[FLUTTER] = None  # declared, not on disk, has a reference
+    rebuilt["fig98_absent.csv"] = None  # declared, not on disk, no reference either
+    rebuilt["fig99_new.csv"] = pd.DataFrame({"x [-]": [1.0]})  # declared, no reference
+    del rebuilt[ROOT_LOCUS]  # its reference is no longer declared
     report = verify.compare_files(rebuilt, reference, tolerance_table())
-    failed = failures(report)
-    assert failed[["file", "column", "status"]].values.tolist() == [
+    assert failures(report)[["file", "column", "status"]].values.tolist() == [
         [FLUTTER, verify.FILE_LEVEL_COLUMN, verify.STATUS_MISSING_FILE],
+        [ROOT_LOCUS, verify.FILE_LEVEL_COLUMN, verify.STATUS_ORPHANED_REFERENCE],
+        ["fig98_absent.csv", verify.FILE_LEVEL_COLUMN, verify.STATUS_MISSING_FILE],
         ["fig99_new.csv", verify.FILE_LEVEL_COLUMN, verify.STATUS_UNREFERENCED_FILE],
     ]
     assert row_for(report, FLUTTER, "")["n_rows_reference"] == 3
 
 
-def test_empty_report_is_not_a_pass():
+def test_nothing_declared_and_no_reference_is_not_a_pass():
     report = verify.compare_files({}, {}, tolerance_table())
     assert list(report.columns) == list(verify.REPORT_COLUMNS) and report.empty
     assert not verify.report_passed(report)
-    assert verify.format_report(report).endswith("0 checked, 0 failed\n")
+    assert cli.format_report(report).endswith("0 checked, 0 failed\n")
 
 
 def test_format_report_aligns_columns_and_summarises():
     reference = reference_tables()
     rebuilt = copied(reference)
     rebuilt[DIVERGENCE].loc[4, "U_divergence [-]"] *= 1.01
-    del rebuilt[FLUTTER]
+    rebuilt[FLUTTER] = None
     report = verify.compare_files(rebuilt, reference, tolerance_table())
-    lines = verify.format_report(report).splitlines()
+    lines = cli.format_report(report).splitlines()
     assert lines[-1] == f"{len(report)} checked, 2 failed"
     body = lines[:-1]
     assert len(body) == len(report) + 1  # header plus one line per file and column
-    file_offsets = {line.index(file) for line, file in zip(body[1:], report["file"])}
-    assert len(file_offsets) == 1  # the file column starts at the same place on every line
+    assert len({line.index(file) for line, file in zip(body[1:], report["file"])}) == 1
     failing_line = next(line for line in body if "U_divergence [-]" in line)
     assert failing_line.startswith("fail ") and "rtol=1.0e-03" in failing_line and "1.000e-02" in failing_line
 
@@ -330,47 +324,50 @@ def test_duplicate_tolerance_rows_are_rejected():
         verify.compare_files(reference_tables(), reference_tables(), table)
 
 
-# ---------------------------------------------------------------------------
-# reference_changes
-# ---------------------------------------------------------------------------
-
-
-def test_reference_changes_is_empty_for_an_untouched_copy():
-    reference = reference_tables()
-    changes = verify.reference_changes(copied(reference), reference, tolerance_table())
-    assert changes.empty and list(changes.columns) == list(verify.CHANGE_COLUMNS)
-    assert verify.files_to_copy(changes) == []
-    assert verify.format_changes(changes) == "accepting would change nothing\n"
-
-
-def test_reference_changes_lists_changes_and_columns_lacking_tolerances():
-    reference = reference_tables()
-    rebuilt = copied(reference)
-    rebuilt[DIVERGENCE].loc[0, "U_divergence [-]"] *= 1 + 1e-4  # within tolerance, still a change
-    rebuilt[ROOT_LOCUS] = rebuilt[ROOT_LOCUS].drop(columns=["direction"])
-    rebuilt["fig11_new.csv"] = pd.DataFrame({"y [-]": [1.0, 2.0], "note": ["a", "b"]})
-    changes = verify.reference_changes(rebuilt, reference, tolerance_table())
-    summary = {(row.file, row.column): (row.change, row.needs_tolerance) for row in changes.itertuples()}
-    assert summary == {
-        (DIVERGENCE, "U_divergence [-]"): ("values change within tolerance", False),
-        (ROOT_LOCUS, "direction"): ("column removed", False),
-        ("fig11_new.csv", "y [-]"): ("new file", True),
-        ("fig11_new.csv", "note"): ("new file", False),
-    }
-    assert verify.files_to_copy(changes) == sorted([DIVERGENCE, ROOT_LOCUS, "fig11_new.csv"])
-    text = verify.format_changes(changes)
-    assert "fig11_new.csv,y [-],RTOL,ATOL,WHY" in text and "fig11_new.csv,note" not in text
-
-
-def test_reference_changes_lists_identical_column_without_tolerance():
-    reference = {"fig07_gains.csv": pd.DataFrame({"K [-]": [1.0, 2.0]})}
-    changes = verify.reference_changes(copied(reference), reference, tolerance_table())
-    assert changes[["column", "change", "needs_tolerance"]].values.tolist() == [["K [-]", "unchanged", True]]
-    assert verify.files_to_copy(changes) == []
+def test_negative_tolerance_is_rejected_naming_the_row_and_line():
+    table = tolerance_table()
+    table.loc[2, "rtol"] = -1e-6
+    with pytest.raises(ValueError, match=r"'rtol' must be a finite number >= 0: row 2 \(CSV line 4\) \(fig05\*\.csv, \*\)"):
+        verify.validate_tolerances(table)
 
 
 # ---------------------------------------------------------------------------
-# Adapter scripts
+# What accepting would change
+# ---------------------------------------------------------------------------
+
+
+def test_value_changes_lists_every_changed_value():
+    reference = reference_tables()[DIVERGENCE]
+    rebuilt = reference.copy()
+    rebuilt.loc[0, "U_divergence [-]"] = 1.2500000001  # a tiny change is still a change
+    rebuilt.loc[2, "U_divergence [-]"] = 2.0  # NaN -> number
+    rebuilt.loc[3, "status"] = "hand-edited"
+    changes = verify.value_changes(DIVERGENCE, rebuilt, reference)
+    assert list(changes.columns) == list(verify.CHANGE_COLUMNS)
+    assert changes[["column", "row", "reference", "rebuilt"]].values.tolist() == [
+        ["U_divergence [-]", 0, "1.25", "1.2500000001"],
+        ["U_divergence [-]", 2, "", "2.0"],
+        ["status", 3, "infinite", "hand-edited"],
+    ]
+    assert verify.value_changes(DIVERGENCE, reference.copy(), reference).empty
+
+
+def test_value_changes_shows_rows_on_one_side_as_absent():
+    reference = reference_tables()[FLUTTER]
+    changes = verify.value_changes(FLUTTER, reference.iloc[:2], reference)
+    assert set(changes["row"]) == {2} and set(changes["rebuilt"]) == {verify.ABSENT}
+    assert len(changes) == len(reference.columns)
+
+
+def test_missing_tolerances_names_numeric_columns_only():
+    tables = {"fig11_new.csv": pd.DataFrame({"y [-]": [1.0], "note": ["a"]}), DIVERGENCE: reference_tables()[DIVERGENCE],
+              "gone.csv": None}
+    lacking = verify.missing_tolerances(tables, tolerance_table())
+    assert lacking.values.tolist() == [["fig11_new.csv", "y [-]"]]
+
+
+# ---------------------------------------------------------------------------
+# The command, on small trees in temporary folders
 # ---------------------------------------------------------------------------
 
 
@@ -381,192 +378,175 @@ def write_tree(root: Path, tables: dict[str, pd.DataFrame]) -> None:
         table.to_csv(path, index=False)
 
 
+DECLARED = sorted(reference_tables())
+
+
 @pytest.fixture
-def project(tmp_path: Path) -> Path:
-    """A results/ tree whose rebuilt data is an untouched copy of the references."""
+def project(tmp_path: Path, monkeypatch) -> Path:
+    """A results/ tree whose declared data files are untouched copies of their references."""
     write_tree(tmp_path / "results" / "data", reference_tables())
     write_tree(tmp_path / "results" / "reference" / "data", reference_tables())
     tolerance_table().to_csv(tmp_path / "results" / "reference" / "tolerances.csv", index=False)
+    (tmp_path / "results" / "verify").mkdir()
+    (tmp_path / "results" / "verify" / "declared.txt").write_text("".join(f"{name}\n" for name in DECLARED))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys.stdin, "isatty", lambda: False)
     return tmp_path
 
 
-def script_environment() -> dict[str, str]:
-    environment = dict(os.environ)
-    environment["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO_ROOT / "src"), environment.get("PYTHONPATH")]))
-    return environment
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    status = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return status, out, err
 
 
-def run_script(script: Path, arguments: list[str], cwd: Path) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, str(script), *arguments],
-        cwd=cwd,
-        env=script_environment(),
-        stdin=subprocess.DEVNULL,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-
-
-VERIFY_ARGUMENTS = ["--data", "results/data", "--reference", "results/reference", "--report", "results/verify/report.txt"]
-
-
-def test_cli_passes_on_untouched_copy(project: Path):
-    result = run_script(VERIFY_SCRIPT, VERIFY_ARGUMENTS, project)
-    assert result.returncode == 0, result.stdout + result.stderr
-    verify_dir = project / "results" / "verify"
-    assert (verify_dir / "report.txt").read_text().startswith("reference verification PASSED")
-    assert (verify_dir / "last_report.txt").read_text() == (verify_dir / "report.txt").read_text()
-    report = pd.read_csv(verify_dir / "report.csv", keep_default_na=False, na_values={"max_abs_diff": [""]})
-    assert set(report["status"]) == {verify.STATUS_PASS}
-    assert ROOT_LOCUS in set(report["file"])  # nested directories are found
-    assert "checked, 0 failed" in result.stdout
-    assert not [path for path in verify_dir.iterdir() if path.name.endswith(".tmp")]
-
-
-def test_cli_fails_on_perturbed_copy(project: Path):
-    path = project / "results" / "data" / DIVERGENCE
+def edit_value(path: Path, column: str, row: int, value) -> None:
     table = pd.read_csv(path)
-    table.loc[1, "U_divergence [-]"] *= 1.01
+    table.loc[row, column] = value
     table.to_csv(path, index=False)
-    result = run_script(VERIFY_SCRIPT, VERIFY_ARGUMENTS, project)
-    assert result.returncode == 1, result.stdout + result.stderr
-    failing = [line for line in result.stdout.splitlines() if line.startswith(("fail", "missing", "extra", "shape", "no_", "mismatch", "unref"))]
+
+
+DATA = Path("results/data")
+REFERENCE_DATA = Path("results/reference/data")
+
+
+def test_verify_passes_on_an_untouched_copy_and_writes_what_it_is_asked(project, capsys):
+    status, out, _ = run(capsys, "verify", "--report", "results/verify/report.txt", "--report-csv", "r.csv",
+                         "--record-declared", "d.txt", *[str(DATA / name) for name in DECLARED])
+    assert status == 0, out
+    assert out.startswith("reference verification PASSED") and "checked, 0 failed" in out
+    assert Path("results/verify/report.txt").read_text() == out
+    report = pd.read_csv("r.csv", keep_default_na=False)
+    assert set(report["status"]) == {verify.STATUS_PASS} and ROOT_LOCUS in set(report["file"])  # nested folders
+    assert Path("d.txt").read_text().splitlines() == DECLARED
+
+
+def test_verify_reads_the_recorded_declared_list_and_fails_on_a_change(project, capsys):
+    edit_value(DATA / DIVERGENCE, "U_divergence [-]", 1, 1.515)
+    status, out, err = run(capsys, "verify")
+    assert status == 1
+    failing = [line for line in out.splitlines() if line.split(" ")[0] in (verify.STATUS_FAIL, "missing_file")]
     assert len(failing) == 1 and DIVERGENCE in failing[0] and "U_divergence [-]" in failing[0]
-    verify_dir = project / "results" / "verify"
-    for name in ("report.txt", "report.csv", "last_report.txt", "last_report.csv"):
-        assert (verify_dir / name).is_file(), name
-    assert "FAILED" in (verify_dir / "last_report.txt").read_text()
+    assert "aeroservo accept" in err
 
 
-def test_cli_fails_when_references_are_absent(project: Path):
-    shutil.rmtree(project / "results" / "reference" / "data")
-    result = run_script(VERIFY_SCRIPT, VERIFY_ARGUMENTS, project)
-    assert result.returncode == 1
-    assert result.stdout.count(verify.STATUS_UNREFERENCED_FILE) == len(reference_tables())
+def test_verify_fails_naming_a_declared_file_that_is_missing(project, capsys):
+    (DATA / FLUTTER).unlink()
+    (REFERENCE_DATA / FLUTTER).unlink()  # no reference either: still named, still a failure
+    status, out, _ = run(capsys, "verify")
+    assert status == 1
+    assert any(line.startswith(verify.STATUS_MISSING_FILE) and FLUTTER in line for line in out.splitlines())
 
 
-class FakeNamedList(list):
-    """Stands in for snakemake.io.Namedlist: a list whose items may also have names."""
-
-    def __init__(self, items=(), **named):
-        super().__init__([*items, *named.values()])
-        for name, value in named.items():
-            setattr(self, name, value)
+def test_verify_without_a_declared_list_is_an_error_not_a_pass(project, capsys):
+    Path("results/verify/declared.txt").unlink()
+    status, _, err = run(capsys, "verify")
+    assert status == 2 and "declared.txt" in err and "snakemake -j2" in err
 
 
-def run_as_snakemake_script(project: Path, monkeypatch) -> None:
-    verify_dir = project / "results" / "verify"
-    fake = type("FakeSnakemake", (), {})()
-    fake.input = FakeNamedList([str(project / "results" / "data" / DIVERGENCE)])
-    fake.output = FakeNamedList(report=str(verify_dir / "report.txt"), report_csv=str(verify_dir / "report.csv"))
-    fake.log = FakeNamedList([str(project / "logs" / "verify.log")])
-    fake.params = FakeNamedList(data=str(project / "results" / "data"), reference=str(project / "results" / "reference"))
-    monkeypatch.syspath_prepend(str(SCRIPTS_DIR))
-    runpy.run_path(str(VERIFY_SCRIPT), init_globals={"snakemake": fake}, run_name="__main__")
+def test_a_stray_file_is_listed_but_not_compared(project, capsys):
+    pd.DataFrame({"x": [1]}).to_csv(DATA / "scratch_notes.csv", index=False)
+    status, out, _ = run(capsys, "verify")
+    assert status == 0, out
+    assert "does not declare" in out and "scratch_notes.csv" in out.split("checked")[-1]
 
 
-def test_snakemake_mode_passes_and_writes_declared_outputs_and_log(project: Path, monkeypatch):
-    run_as_snakemake_script(project, monkeypatch)
-    assert (project / "results" / "verify" / "report.csv").is_file()
-    assert "PASSED" in (project / "logs" / "verify.log").read_text()
+def test_an_unreadable_data_file_fails_naming_it(project, capsys):
+    (DATA / FLUTTER).write_bytes(b"gain [-],U_flutter [-]\n0,\xff\n")
+    status, out, _ = run(capsys, "verify")
+    assert status == 1
+    line = next(line for line in out.splitlines() if line.startswith(verify.STATUS_UNREADABLE_FILE))
+    assert FLUTTER in line and "not UTF-8" in line and "line 2" in line
 
 
-def test_snakemake_mode_raises_system_exit_after_writing(project: Path, monkeypatch):
-    (project / "results" / "data" / FLUTTER).unlink()
-    with pytest.raises(SystemExit) as raised:
-        run_as_snakemake_script(project, monkeypatch)
-    assert raised.value.code == 1
-    assert verify.STATUS_MISSING_FILE in (project / "results" / "verify" / "last_report.txt").read_text()
-    assert "FAILED" in (project / "logs" / "verify.log").read_text()
+@pytest.mark.parametrize("content, needles", [
+    (b"file,column,rtol,atol,why\nfig.csv,x,1e-9,0,caf\xe9\n", ["not UTF-8", "line 2"]),
+    (b"file,column,rtol,atol,why\nfig.csv,x,1e-9,0,ok\nfig.csv,y,1e-9,0,a,b\n", ["line 3 has 6 fields"]),
+    (b"file,column,rtol\nfig.csv,x,1e-9\n", ["lacks ['atol']"]),
+    (b"file,column,rtol,atol,why\nfig.csv,x,-1e-9,0,negative\n", ["'rtol' must be a finite number >= 0", "CSV line 2"]),
+])
+def test_a_bad_tolerance_table_is_one_clear_error_naming_the_file(project, capsys, content, needles):
+    Path("results/reference/tolerances.csv").write_bytes(content)
+    for command in ("verify", "accept"):
+        status, _, err = run(capsys, command)
+        assert status == 2, command
+        assert err.count("\n") == 1 and "Traceback" not in err
+        assert "results/reference/tolerances.csv" in err and all(needle in err for needle in needles), err
 
 
-def test_real_snakemake_run_keeps_last_report_of_a_failed_job(project: Path):
-    pytest.importorskip("snakemake")
-    (project / "Snakefile").write_text(
-        textwrap.dedent(
-            f"""
-            rule verify_references:
-                output:
-                    report="results/verify/report.txt",
-                    report_csv="results/verify/report.csv",
-                log: "logs/verify_references.log"
-                params:
-                    data="results/data",
-                    reference="results/reference",
-                script: {str(VERIFY_SCRIPT)!r}
-            """
-        )
-    )
-    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--quiet"]
-    passing = subprocess.run(command, cwd=project, env=script_environment(), capture_output=True, text=True, timeout=300)
-    assert passing.returncode == 0, passing.stdout + passing.stderr
-    assert (project / "results" / "verify" / "report.txt").is_file()
-
-    table = pd.read_csv(project / "results" / "data" / FLUTTER)
-    table.loc[0, "kind"] = "divergence"
-    table.to_csv(project / "results" / "data" / FLUTTER, index=False)
-    failing = subprocess.run([*command, "--forceall"], cwd=project, env=script_environment(), capture_output=True, text=True, timeout=300)
-    assert failing.returncode != 0
-    assert not (project / "results" / "verify" / "report.txt").exists()  # Snakemake removed the failed job's outputs
-    kept = (project / "results" / "verify" / "last_report.txt").read_text()
-    assert "mismatch_text" in kept and FLUTTER in kept
+def test_never_fail_records_a_bad_tolerance_table_in_the_report(project, capsys):
+    table = tolerance_table()
+    table.loc[0, "atol"] = -1.0
+    table.to_csv("results/reference/tolerances.csv", index=False)
+    status, out, _ = run(capsys, "verify", "--never-fail", "--report-csv", "r.csv")
+    assert status == 0 and "FAILED" in out
+    report = pd.read_csv("r.csv", keep_default_na=False)
+    assert report[["file", "status"]].values.tolist() == [["tolerances.csv", verify.STATUS_INVALID_TOLERANCES]]
+    assert "'atol' must be a finite number >= 0" in report["detail"][0]
 
 
-def test_accept_shows_changes_and_writes_nothing_without_yes(project: Path):
-    data = project / "results" / "data"
-    table = pd.read_csv(data / FLUTTER)
-    table.loc[0, "U_flutter [-]"] = 9.9
-    table.to_csv(data / FLUTTER, index=False)
-    reference_file = project / "results" / "reference" / "data" / FLUTTER
-    before = reference_file.read_bytes()
-    result = run_script(ACCEPT_SCRIPT, ["--data", "results/data", "--reference", "results/reference"], project)
-    assert result.returncode == 1, result.stdout + result.stderr
-    assert "values change beyond tolerance" in result.stdout and "U_flutter [-]" in result.stdout
-    assert "Nothing written" in result.stdout
-    assert reference_file.read_bytes() == before
+def test_a_declared_file_outside_the_data_folder_is_refused(project, capsys):
+    status, _, err = run(capsys, "verify", "elsewhere/x.csv")
+    assert status == 2 and "outside --data" in err
 
 
-def test_accept_with_yes_copies_and_lists_missing_tolerances(project: Path):
-    data = project / "results" / "data"
-    table = pd.read_csv(data / FLUTTER)
-    table.loc[0, "U_flutter [-]"] = 9.9
-    table.to_csv(data / FLUTTER, index=False)
-    pd.DataFrame({"z [-]": [1.0], "tag": ["x"]}).to_csv(data / "fig12_new.csv", index=False)
-    result = run_script(ACCEPT_SCRIPT, ["--yes", "--data", "results/data", "--reference", "results/reference"], project)
+def test_accept_shows_every_changed_value_and_writes_nothing_without_consent(project, capsys):
+    edit_value(DATA / FLUTTER, "U_flutter [-]", 0, 9.9)
+    edit_value(DATA / FLUTTER, "kind", 2, "hand-edited")
+    before = (REFERENCE_DATA / FLUTTER).read_bytes()
+    status, out, _ = run(capsys, "accept")
+    assert status == 1
+    assert "U_flutter [-]: values change beyond tolerance" in out
+    assert "row 0 (CSV line 2): 3.1 -> 9.9" in out and "row 2 (CSV line 4): control -> hand-edited" in out
+    assert "Nothing written" in out
+    assert (REFERENCE_DATA / FLUTTER).read_bytes() == before
+
+
+def test_accept_copies_declared_files_only_and_lists_missing_tolerances(project, capsys):
+    edit_value(DATA / FLUTTER, "U_flutter [-]", 0, 9.9)
+    pd.DataFrame({"z [-]": [1.0], "tag": ["x"]}).to_csv(DATA / "fig12_new.csv", index=False)
+    pd.DataFrame({"note": ["mine"]}).to_csv(DATA / "scratch_notes.csv", index=False)
+    declared = [str(DATA / name) for name in [*DECLARED, "fig12_new.csv"]]
+    status, out, _ = run(capsys, "accept", "--yes", *declared)
+    assert status == 0, out
+    assert "fig12_new.csv: new file" in out and "fig12_new.csv,z [-],RTOL,ATOL,WHY" in out
+    assert "scratch_notes.csv" in out.split("does not declare")[1]
+    assert out.index("values change beyond tolerance") < out.index("Accepted:")  # shown before written
+    for name in (FLUTTER, "fig12_new.csv"):
+        assert (REFERENCE_DATA / name).read_bytes() == (DATA / name).read_bytes()
+    assert not (REFERENCE_DATA / "scratch_notes.csv").exists()
+    # the new numeric column still needs a tolerance row, so verification fails on that alone
+    status, _, _ = run(capsys, "verify", "--report-csv", "r.csv", *declared)
+    assert status == 1
+    report = pd.read_csv("r.csv")
+    assert failures(report)[["file", "column", "status"]].values.tolist() == [
+        ["fig12_new.csv", "z [-]", verify.STATUS_NO_TOLERANCE]]
+
+
+def test_accept_with_nothing_changed_writes_nothing(project, capsys):
+    status, out, _ = run(capsys, "accept", "--yes", "--prune")
+    assert status == 0 and "Nothing to accept." in out
+
+
+def test_prune_keeps_the_reference_of_a_declared_file_that_is_merely_missing(project, capsys):
+    (DATA / FLUTTER).unlink()
+    status, out, _ = run(capsys, "accept", "--yes", "--prune")
+    assert status == 0
+    assert (REFERENCE_DATA / FLUTTER).exists()
+    assert f"{FLUTTER}: declared but not on disk; its reference is kept" in out
+
+
+def test_prune_deletes_only_references_no_longer_declared(project, capsys):
+    declared = [str(DATA / name) for name in DECLARED if name != ROOT_LOCUS]
+    status, out, _ = run(capsys, "accept", "--yes", *declared)
+    assert status == 0 and "--prune deletes it" in out and (REFERENCE_DATA / ROOT_LOCUS).exists()
+    status, out, _ = run(capsys, "accept", "--yes", "--prune", *declared)
+    assert status == 0 and not (REFERENCE_DATA / ROOT_LOCUS).exists()
+    assert run(capsys, "verify", *declared)[0] == 0
+
+
+def test_the_command_runs_as_a_module(project):
+    result = subprocess.run([sys.executable, "-m", "aeroservo.cli", "verify"], cwd=project, capture_output=True,
+                            text=True, timeout=120, env={"PYTHONPATH": str(REPO_ROOT / "src"), "PATH": ""})
     assert result.returncode == 0, result.stdout + result.stderr
-    assert "fig12_new.csv,z [-],RTOL,ATOL,WHY" in result.stdout
-    # the diff is shown before anything is written
-    assert result.stdout.index("values change beyond tolerance") < result.stdout.index("Accepted:")
-    reference_data = project / "results" / "reference" / "data"
-    assert (reference_data / FLUTTER).read_bytes() == (data / FLUTTER).read_bytes()
-    assert (reference_data / "fig12_new.csv").read_bytes() == (data / "fig12_new.csv").read_bytes()
-
-    # the new numeric column still needs a tolerance row, so verification fails only on that
-    after = run_script(VERIFY_SCRIPT, VERIFY_ARGUMENTS, project)
-    assert after.returncode == 1
-    report = pd.read_csv(project / "results" / "verify" / "report.csv")
-    assert failures(report)[["file", "column", "status"]].values.tolist() == [["fig12_new.csv", "z [-]", verify.STATUS_NO_TOLERANCE]]
-
-    tolerances = pd.concat(
-        [tolerance_table(), pd.DataFrame([("fig12_new.csv", "z [-]", 1e-6, 0.0, "test")], columns=list(verify.TOLERANCE_COLUMNS))]
-    )
-    tolerances.to_csv(project / "results" / "reference" / "tolerances.csv", index=False)
-    assert run_script(VERIFY_SCRIPT, VERIFY_ARGUMENTS, project).returncode == 0
-
-
-def test_accept_keeps_orphaned_references_unless_pruned(project: Path):
-    (project / "results" / "data" / FLUTTER).unlink()
-    reference_file = project / "results" / "reference" / "data" / FLUTTER
-    kept = run_script(ACCEPT_SCRIPT, ["--yes"], project)
-    assert kept.returncode == 0 and "use --prune" in kept.stdout and reference_file.exists()
-    pruned = run_script(ACCEPT_SCRIPT, ["--yes", "--prune"], project)
-    assert pruned.returncode == 0, pruned.stdout + pruned.stderr
-    assert not reference_file.exists()
-    assert run_script(VERIFY_SCRIPT, [], project).returncode == 0
-
-
-def test_accept_refuses_a_missing_data_directory(project: Path):
-    result = run_script(ACCEPT_SCRIPT, ["--yes", "--prune", "--data", "no/such/dir"], project)
-    assert result.returncode == 2
-    assert (project / "results" / "reference" / "data" / FLUTTER).exists()
+    assert "reference verification PASSED" in result.stdout

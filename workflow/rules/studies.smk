@@ -7,5 +7,5 @@ for _root, _study in STUDIES.items():
         name:
             _study["name"]
         input:
-            study_figures(_root),
+            study_figures(_root) + study_data(_root),
         default_target: False

@@ -1,23 +1,14 @@
-# The default targets: every figure of the paper (the built-in study under results/) and every
-# configured study under results/studies/<name>/ (rule `all` in the Snakefile).
+# The default targets: every figure and data file of the paper (the built-in study under results/)
+# and of every configured study under results/studies/<name>/ (rule `all` in the Snakefile).
 FIGURES = [f"fig{n:02d}" for n in range(1, 14)]
 CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 
-# The reproduction report (workflow/rules/report.smk) is part of the default build.
-REPORT = "results/report/report.html"
-
-DEFAULT_TARGETS = [path for root in STUDIES for path in study_figures(root)] + [
-    "results/data/lqr_weighting_study.csv",
-    "results/figures/assumption_sweep.png",
-    "results/figures/assumption_sweep.pdf",
-    REPORT,
-]
-
-# Every CSV the DAG writes under results/data/ for the paper: what `verify` compares with the
-# committed references (results/reference/data/). A new data file goes here, and is then
-# accepted deliberately (README, "Verify a rebuild").
-DATA_TARGETS = [
-    f"results/data/{name}.csv"
+# Every CSV the DAG writes under <root>/data/, named after the figure that plots it; the paper's
+# tree also holds the weighting study and the assumption sweep. A study writes those of its
+# figures (study_data). A new data file goes here, and is then accepted deliberately (README,
+# "Verify a rebuild").
+DATA_FILES = [
+    f"{name}.csv"
     for name in [
         "fig01_geometry",
         "fig02_crossings",
@@ -38,8 +29,33 @@ DATA_TARGETS = [
         "lqr_weighting_study",
         "assumption_sweep",
     ]
-] + expand(
-    "results/data/fig06_closed_loop_udes{udes}_{table}.csv",
-    udes=CLOSED_LOOP_UDES,
-    table=["crossings", "boundaries"],
-)
+] + [f"fig06_closed_loop_udes{{udes}}_{table}.csv" for table in ["crossings", "boundaries"]]
+# Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
+# tailoring history (Fig. 7's table).
+DATA_READ_FROM = {"fig08": ["fig07"]}
+
+
+def study_data(root):
+    """Every data file a study's figures need (the paper's tree: all of DATA_FILES)."""
+    figures = {Path(path).stem.split("_")[0] for path in study_figures(root)}
+    figures |= {other for fig in figures for other in DATA_READ_FROM.get(fig, [])}
+    names = [name for name in DATA_FILES if name.split("_")[0] in figures or root == PAPER_ROOT]
+    return [f"{root}/data/{name}".format(udes=udes) for name in names
+            for udes in (closed_loop_udes(root) if "{udes}" in name else [None])]
+
+
+# The paper's data files: what `verify` compares with the committed references
+# (results/reference/data/).
+DATA_TARGETS = study_data(PAPER_ROOT)
+
+# The reproduction report (workflow/rules/report.smk) is part of the default build.
+REPORT = "results/report/report.html"
+
+# Every data file is a target too: Snakemake rebuilds a missing intermediate file only when a job
+# downstream of it must run anyway (snakemake/snakemake#1978), so a deleted data file, or the
+# output of a job killed mid-run, would otherwise stay missing behind up-to-date figures.
+DEFAULT_TARGETS = [path for root in STUDIES for path in study_figures(root) + study_data(root)] + [
+    "results/figures/assumption_sweep.png",
+    "results/figures/assumption_sweep.pdf",
+    REPORT,
+]

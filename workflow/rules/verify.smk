@@ -1,9 +1,14 @@
-# Verification of a rebuild against the committed references (results/reference/): every data
-# CSV of the paper, column by column, within results/reference/tolerances.csv.
+# Verification of a rebuild against the committed references (results/reference/): every declared
+# data CSV (DATA_TARGETS), column by column, within results/reference/tolerances.csv. Both rules
+# run the one command, `python -m aeroservo.cli verify` (the console script `aeroservo verify`).
 #
-#   verify_data  always succeeds and writes the report (so the reproduction report can show it);
-#   verify       the target `snakemake -j2 verify`: prints the report and fails when anything is
-#                out of tolerance, missing, new (unreferenced) or numeric without a tolerance.
+#   verify_data  part of the default build; never fails: writes the report for the reproduction
+#                report, and the declared list that a hand-run `aeroservo verify|accept` reads.
+#   verify       the target `snakemake -j2 verify`: has no output, so it runs every time it is
+#                asked and compares the bytes on disk now; its inputs are the data files, so a
+#                missing one is rebuilt first. Fails when anything does not pass.
+#                No `benchmark:` here: a benchmark file is a product of the job, and with one the
+#                rule would be skipped as up to date (an edit under `touch -r` would then pass).
 from pathlib import Path as _Path
 
 REFERENCE_DIR = "results/reference"
@@ -14,14 +19,16 @@ VERIFY_REPORT = {"report": "results/verify/report.txt", "report_csv": "results/v
 
 rule verify_data:
     input:
-        script_inputs("verify"),
-        "workflow/scripts/verify_references.py",
+        src("cli"),
         REFERENCE_DATA,
         data=DATA_TARGETS,
         tolerances=REFERENCE_TOLERANCES,
     output:
         **VERIFY_REPORT,
+        declared="results/verify/declared.txt",
     params:
+        # the interpreter running Snakemake (jobs find aeroservo through PYTHONPATH, common.smk)
+        python=sys.executable,
         # the folders, from the files (Snakemake's lint: no hard-coded path prefixes)
         data=lambda w, input: os.path.dirname(input.data[0]),
         reference=lambda w, input: os.path.dirname(input.tolerances),
@@ -29,18 +36,29 @@ rule verify_data:
         ENV
     log:
         "results/logs/verify_data.log",
-    script:
-        "../scripts/verify_data.py"
+    benchmark:
+        "results/benchmarks/verify_data.tsv"
+    shell:
+        "{params.python:q} -m aeroservo.cli verify --never-fail --data {params.data:q} --reference {params.reference:q}"
+        " --tolerances {input.tolerances:q} --report {output.report:q} --report-csv {output.report_csv:q}"
+        " --record-declared {output.declared:q} {input.data:q} > {log:q} 2>&1"
 
 
 rule verify:
-    """Target: print the verification report; exit non-zero unless every row passed."""
+    """Target: compare the data on disk now with the references; exit non-zero unless every row passed."""
     input:
-        script_inputs("verify"),
-        **VERIFY_REPORT,
+        src("cli"),
+        REFERENCE_DATA,
+        data=DATA_TARGETS,
+        tolerances=REFERENCE_TOLERANCES,
+    params:
+        python=sys.executable,
+        data=lambda w, input: os.path.dirname(input.data[0]),
+        reference=lambda w, input: os.path.dirname(input.tolerances),
     conda:
         ENV
     log:
         "results/logs/verify.log",
-    script:
-        "../scripts/verify_gate.py"
+    shell:
+        "{params.python:q} -m aeroservo.cli verify --data {params.data:q} --reference {params.reference:q}"
+        " --tolerances {input.tolerances:q} {input.data:q} 2>&1 | tee {log:q}"
