@@ -48,9 +48,8 @@ def _require_build():
 def test_every_numeric_reference_column_has_a_justified_tolerance():
     references, tolerances = _references(), _tolerances()
     assert references, "results/reference/data/ holds no CSV"
-    lacking = [(file, column) for file, table in references.items() for column in table.columns
-               if verify.is_numeric_column(table[column]) and verify.tolerance_for(file, column, tolerances) is None]
-    assert not lacking, f"numeric reference columns without a tolerance row: {lacking}"
+    lacking = verify.missing_tolerances(references, tolerances)
+    assert lacking.empty, f"numeric reference columns without a tolerance row: {lacking.values.tolist()}"
     unexplained = tolerances[tolerances["why"].str.strip() == ""]
     assert unexplained.empty, f"tolerance rows without a reason: {unexplained[['file', 'column']].values.tolist()}"
 
@@ -203,17 +202,17 @@ def test_a_negative_tolerance_fails_verify_but_not_the_default_build(built_copy)
     tolerances = built_copy / "results" / "reference" / "tolerances.csv"
     original = tolerances.read_text()
     tolerances.write_text(original.replace(",1e-10,", ",-1e-10,", 1))
-    try:
-        recorded = _snakemake(built_copy, "results/verify/report.csv")  # rule verify_data
-        failed = _snakemake(built_copy, "verify")
+    try:  # rule verify_data (the default build's) and the target verify, in one run
+        result = _snakemake(built_copy, "--keep-going", "results/verify/report.csv", "verify")
     finally:
         tolerances.write_text(original)
-    assert recorded.returncode == 0, recorded.stderr[-3000:]
+    log = result.stdout + result.stderr
+    assert "Finished jobid" in log and "(Rule: verify_data)" in log, log[-3000:]
     report = pd.read_csv(built_copy / "results" / "verify" / "report.csv", keep_default_na=False)
     assert report["status"].tolist() == [verify.STATUS_INVALID_TOLERANCES]
-    assert failed.returncode != 0
-    assert "tolerances.csv" in failed.stdout and "must be a finite number >= 0" in failed.stdout
-    assert "Traceback" not in failed.stdout + failed.stderr
+    assert result.returncode != 0 and "Error in rule verify:" in log
+    assert "tolerances.csv" in result.stdout and "must be a finite number >= 0" in result.stdout
+    assert "Traceback" not in log
 
 
 def test_every_data_file_the_dag_writes_is_a_default_target(tmp_path):
