@@ -395,7 +395,7 @@ def _run_accept(args: argparse.Namespace) -> int:
     if not plan.copy and not plan.delete:
         print("Nothing to accept.")
         return 0
-    if not _confirmed(f"Copy {len(plan.copy)} file(s) and delete {len(plan.delete)} into {folder}?", args.yes):
+    if not _confirmed(f"Copy {len(plan.copy)} file(s) into {folder} and delete {len(plan.delete)} there?", args.yes):
         print("Nothing written; rerun with --yes (or answer y) to accept.")
         return 1
     for name in plan.copy:
