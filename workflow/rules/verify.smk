@@ -16,6 +16,10 @@ REFERENCE_TOLERANCES = f"{REFERENCE_DIR}/tolerances.csv"
 REFERENCE_DATA = sorted(str(p) for p in _Path(REFERENCE_DIR, "data").rglob("*.csv"))
 VERIFY_REPORT = {"report": "results/verify/report.txt", "report_csv": "results/verify/report.csv"}
 
+# The verdict is for the person who asked: on a cluster too, run it here so it prints here.
+localrules:
+    verify,
+
 
 rule verify_data:
     input:
