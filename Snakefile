@@ -2,15 +2,33 @@
 # This file validates the configuration and includes the pipeline's stages; the one rule here
 # is the default target, because Snakemake ignores a default target defined in an included
 # file (snakemake/snakemake#2773). Its inputs are listed in workflow/rules/targets.smk.
-from snakemake.utils import min_version, validate
+import os
+import sys
+
+from snakemake.utils import min_version
 
 min_version("9.0")
+sys.path.insert(0, f"{workflow.basedir}/workflow/scripts")
+from config_checks import ConfigError, check_config, load_yaml  # noqa: E402
+
+CONFIG_FILE = "workflow/config/config.yaml"
+# Snakemake's own reader takes a duplicate key silently and names no line: read every config
+# file strictly first (the values used are still Snakemake's, merged with --config).
+try:
+    for _path in [CONFIG_FILE, *workflow.config_settings.configfiles]:
+        if os.path.exists(_path):
+            load_yaml(_path, "the pipeline's configuration")
+except ConfigError as error:
+    raise WorkflowError(str(error)) from None
 
 
-configfile: "workflow/config/config.yaml"
+configfile: CONFIG_FILE
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+try:
+    check_config(config, load_yaml(f"{workflow.basedir}/workflow/schemas/config.schema.yaml"), "config")
+except ConfigError as error:
+    raise WorkflowError(str(error)) from None
 
 
 include: "workflow/rules/common.smk"

@@ -11,7 +11,7 @@ from .models import Aircraft, Airfoil
 from .theodorsen import JONES_WAGNER
 
 __all__ = ["WAGNER_APPROXIMATIONS", "assumption_values", "airfoil_from_config", "aircraft_from_config",
-           "control_settings", "tailoring_settings", "final_design"]
+           "entries_for", "control_settings", "tailoring_settings", "final_design"]
 
 #: Named exponential Wagner approximations selectable by the ``wagner_approximation`` assumption.
 WAGNER_APPROXIMATIONS = {"jones": JONES_WAGNER}
@@ -67,18 +67,50 @@ def model_from_config(kind: str, airfoil: Mapping, aircraft: Mapping | None, ass
     return airfoil_from_config(airfoil, assumptions, **overrides)
 
 
-def control_settings(control: Mapping, assumptions: Mapping) -> dict:
-    """Keyword arguments of :func:`aeroservo.control.lqr_design` from the config sections."""
-    return {"Q": dict(control["Q"]) or None, "R": float(control["R"]), "X0": dict(control["X0"]),
-            "weighting": assumptions["lqr_weighting"]["value"]}
+def entries_for(model, values: Mapping | None) -> dict:
+    """The entries of ``values`` that name a state of ``model``, in their order.
+
+    For weights or initial values shared by models with different states: the configuration's
+    ``control.Q`` and ``control.X0`` serve the airfoil and the aircraft, and only the aircraft has
+    the body pitch ``theta``. Names that are not states of ``model`` are left out, so check them
+    where the shared mapping is defined (the config schema lists every model's names).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+    values : mapping of str to float, or None
+        ``{state or output name: value}`` [units of the quantity named].
+
+    Returns
+    -------
+    dict
+    """
+    names = set(model.coefficients().state_names)
+    return {name: value for name, value in (values or {}).items() if name in names}
 
 
-def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping) -> dict:
-    """Settings of :func:`aeroservo.tailoring.tailor` from a ``tailoring.<run>`` config entry."""
-    return {**dict(run["settings"]), "weighting": assumptions["lqr_weighting"]["value"],
+def control_settings(control: Mapping, assumptions: Mapping, model) -> dict:
+    """Keyword arguments of :func:`aeroservo.control.lqr_design` for ``model`` from the config sections.
+
+    ``control.Q`` and ``control.X0`` are shared by the airfoil and the aircraft: ``model`` takes
+    the entries that name its own outputs and states (:func:`entries_for`; the airfoil has no
+    ``theta``, so ``Q: {theta: 2.0}`` weights the aircraft's body pitch only).
+    """
+    return {"Q": entries_for(model, control["Q"]) or None, "R": float(control["R"]),
+            "X0": entries_for(model, control["X0"]), "weighting": assumptions["lqr_weighting"]["value"]}
+
+
+def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, model) -> dict:
+    """Settings of :func:`aeroservo.tailoring.tailor` for ``model`` from a ``tailoring.<run>`` config entry.
+
+    ``Q`` and ``R`` come from ``control`` as in :func:`control_settings`; a ``Q_theta`` in the
+    run's design replaces the ``theta`` weight of ``control.Q`` (:func:`aeroservo.control.design_law`).
+    """
+    law = control_settings(control, assumptions, model)
+    return {**dict(run["settings"]), "weighting": law["weighting"],
             "time_unit": assumptions["time_unit"]["value"],
             "objective_rule": assumptions["tailoring_objective_rule"]["value"],
-            "Q": dict(control["Q"]) or None, "R": float(control["R"])}
+            "Q": law["Q"], "R": law["R"]}
 
 
 def final_design(history, parameters) -> dict:

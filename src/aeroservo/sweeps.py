@@ -1,9 +1,12 @@
 """Studies of what the paper leaves open: how a reconstructed choice moves its key results."""
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 import pandas as pd
 
+from .cases import entries_for
 from .control import closed_loop_boundaries, cost_grid
 from .stability import stability_boundaries
 
@@ -88,7 +91,9 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
     airfoil, aircraft : Airfoil, Aircraft
         The paper's models under the assumptions being tested (the aircraft without tail).
     X0, Q, R, weighting
-        LQR settings (see :func:`aeroservo.control.lqr_design`).
+        LQR settings (see :func:`aeroservo.control.lqr_design`), shared by both models: each
+        takes the entries of ``X0`` and ``Q`` that name its own states
+        (:func:`aeroservo.cases.entries_for`).
     airfoil_run, aircraft_run : (design0, settings) or None
         Tailoring runs (:func:`aeroservo.tailoring.tailor`); skipped when None.
     a_e : 1-D array_like, optional
@@ -116,16 +121,19 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
                  stability_boundaries(aircraft.with_(a_e=-0.4), U_max).first("flutter")))
     rows.append((f"aircraft (b_t/b = {tail_ratio:g}) first flutter U, a_e = -0.4",
                  stability_boundaries(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio), U_max).first("flutter")))
-    law = dict(Q=Q, R=R, X0=X0, weighting=weighting)
+    def law(model):
+        weights = entries_for(model, Q) or None if isinstance(Q, Mapping) else Q  # an array: as it is
+        return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting)
+
     U_peak = np.linspace(5.0, 7.0, 41)
-    peak = cost_grid(airfoil, [-0.4], U_peak, **law)
+    peak = cost_grid(airfoil, [-0.4], U_peak, **law(airfoil))
     rows.append(("airfoil cost peak U_des, a_e = -0.4", _ridge_speed(peak.J[0], U_peak)))
     U_ridge = np.linspace(6.5, 9.5, 61)
-    ridge = cost_grid(aircraft, [-0.3], U_ridge, **law)
+    ridge = cost_grid(aircraft, [-0.3], U_ridge, **law(aircraft))
     rows.append(("aircraft cost ridge U_des, a_e = -0.3", _ridge_speed(ridge.J[0], U_ridge)))
     a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
     _, summary = closed_loop_boundaries([airfoil.with_(a_e=float(x)) for x in a_e],
-                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law)
+                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law(airfoil))
     stable = summary["stable_up_to [-]"].to_numpy(dtype=float)
     best = int(np.nanargmax(stable)) if np.isfinite(stable).any() else 0
     rows += [(f"airfoil closed-loop (U_des = {U_des:g}) highest stable U", stable[best]),

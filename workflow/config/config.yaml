@@ -105,7 +105,8 @@ open_loop:
 # LQR synthesis (Eqs. 7-10): Q = I on every non-lag state, R = 1, J = X0' P X0.
 control:
   R: 1.0
-  Q: {}                    # diagonal entries by output name that differ from 1 (e.g. theta: 2.0)
+  Q: {}                    # diagonal entries by output name that differ from 1 (e.g. theta: 2.0);
+                           # Q and X0 serve both models, each uses its own names (theta: aircraft only)
   X0:                      # the paper's initial condition; other states zero
     alpha_e: 0.1745
     alpha_e_dot: -0.07635

@@ -2,6 +2,7 @@
 # models built from the validated config (so a bad value fails at start-up, naming its key).
 import ast
 import os
+import shlex
 import sys
 from pathlib import Path
 
@@ -20,8 +21,40 @@ os.environ.update(
 )
 sys.path.insert(0, str(ROOT / "src"))
 
+
+def quote_script_interpreter():
+    """Let ``script:`` jobs run when the interpreter's path needs shell quoting (a clone or venv
+    whose path has a space): Snakemake 9 runs ``{py_exec} {fname:q}``, the interpreter unquoted,
+    and every job fails with "exit status 127" (snakemake/snakemake#2645). The runner's command
+    is wrapped to quote it; if Snakemake's runner is not the one known here, stop, saying why."""
+    import inspect
+
+    from snakemake.script import PythonScript
+
+    if shlex.quote(sys.executable) == sys.executable:
+        return
+    source = inspect.getsource(PythonScript.execute_script)
+    if "{py_exec:q}" in source:
+        return  # fixed upstream
+    if '"{py_exec} {fname:q}"' not in source:
+        raise WorkflowError(f"the Python interpreter's path {sys.executable!r} needs shell quoting (a space?), and "
+                            "this Snakemake version's script runner is not one this workflow knows how to quote "
+                            "(snakemake/snakemake#2645); use a clone and venv whose paths have no spaces")
+    run = PythonScript._execute_cmd
+
+    def run_quoted(self, cmd, **kwargs):
+        if "py_exec" in kwargs:
+            kwargs["py_exec"] = shlex.quote(kwargs["py_exec"])
+        return run(self, cmd, **kwargs)
+
+    PythonScript._execute_cmd = run_quoted
+
+
+quote_script_interpreter()
+
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, tailoring_settings  # noqa: E402
 from aeroservo.tailoring import validate_settings  # noqa: E402
+from config_checks import ConfigError, check_config, load_yaml, udes_label  # noqa: E402 (workflow/scripts)
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 STUDY_SCHEMA = ROOT / "workflow" / "schemas" / "study.schema.yaml"
@@ -45,7 +78,8 @@ def check_models(cfg, where):
         for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):
             entry = cfg["tailoring"][run]
             try:
-                validate_settings(model, entry["design0"], tailoring_settings(entry, cfg["control"], cfg["assumptions"]))
+                validate_settings(model, entry["design0"],
+                                  tailoring_settings(entry, cfg["control"], cfg["assumptions"], model))
             except ValueError as error:
                 raise ValueError(f"tailoring.{run}: {error}") from None
     except (ValueError, TypeError) as error:
@@ -60,21 +94,30 @@ def deep_merge(base, overrides):
     return out
 
 
+def study_files():
+    """The study files, ``workflow/studies/*.yaml`` and ``*.yml`` (both are read; one name, one file)."""
+    paths = sorted([*STUDY_DIR.glob("*.yaml"), *STUDY_DIR.glob("*.yml")])
+    stems = [path.stem for path in paths]
+    for path in paths:
+        if stems.count(path.stem) > 1:
+            twins = [str(p.relative_to(ROOT)) for p in paths if p.stem == path.stem]
+            raise WorkflowError(f"study {path.stem!r}: two files {twins} define it; keep one")
+    return paths
+
+
 def load_studies():
-    """The paper (built-in, under results/) and every study in workflow/studies/*.yaml (results/studies/<name>/)."""
+    """The paper (built-in, under results/) and every study in workflow/studies/ (results/studies/<name>/)."""
     import copy
     import re
 
-    import yaml
-    from snakemake.utils import validate as validate_schema
-
     check_models(config, "config")
+    config_schema, study_schema = load_yaml(CONFIG_SCHEMA), load_yaml(STUDY_SCHEMA)
     # a study's target rule is named after it, so it must not take a pipeline rule's name
     rule_names = {"all"} | {m.group(1) for smk in (ROOT / "workflow" / "rules").glob("*.smk")
                             for m in re.finditer(r"^rule\s+(\w+)\s*:", smk.read_text(), re.M)}
     studies = {PAPER_ROOT: {"name": "paper", "config": config, "base": ["airfoil", "aircraft"],
                             "products": sorted(PRODUCT_FIGURES["aircraft"])}}
-    for path in sorted(STUDY_DIR.glob("*.yaml")):
+    for path in study_files():
         name = path.stem
         where = f"study {name!r} ({path.relative_to(ROOT)})"
         if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
@@ -82,13 +125,13 @@ def load_studies():
         if name in rule_names:
             raise WorkflowError(f"{where}: {name!r} is already a rule of the pipeline (its target would clash); "
                                 "rename the file")
-        study = yaml.safe_load(path.read_text()) or {}
         try:
-            validate_schema(study, str(STUDY_SCHEMA))
+            study = load_yaml(path, "a study: keys description, base, products, overrides", path.relative_to(ROOT))
+            check_config(study, study_schema, where)
             merged = deep_merge(copy.deepcopy(config), study.get("overrides", {}))
-            validate_schema(merged, str(CONFIG_SCHEMA))
-        except WorkflowError as error:
-            raise WorkflowError(f"{where}: {error}") from None
+            check_config(merged, config_schema, f"{where}, merged onto the config")
+        except ConfigError as error:
+            raise WorkflowError(str(error)) from None
         check_models(merged, where)
         base = [study["base"]]
         unknown = sorted(set(study["products"]) - set(PRODUCT_FIGURES[study["base"]]))
@@ -190,11 +233,6 @@ def cost_grid_chunks(wildcards):
     """The chunk files a cost grid is gathered from (``cost_grid.<model>.chunks`` of its study)."""
     n = STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]]["chunks"]
     return [f"{wildcards.root}/chunks/{wildcards.fig}_cost_chunk{i}of{n}.csv" for i in range(1, n + 1)]
-
-
-def udes_label(U):
-    """File label of a design speed: 6 -> "6.0" (one decimal, as in fig06_udes6.0.png)."""
-    return f"{float(U):.1f}"
 
 
 def closed_loop_udes(root):

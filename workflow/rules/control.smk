@@ -4,7 +4,7 @@
 
 
 wildcard_constraints:
-    udes=r"\d+\.\d",
+    udes=r"\d+\.\d+",
     fig=r"fig0[35]",
     chunk=r"\d+",
     n=r"\d+",

@@ -5,9 +5,10 @@ additionalProperties: false
 definitions:
   grid:
     type: object
-    description: An evenly spaced grid, numpy.linspace(start, stop, num).
+    description: An evenly spaced grid, numpy.linspace(start, stop, num), with start != stop.
     additionalProperties: false
     required: [start, stop, num]
+    x-nonzero-span: true   # checked by workflow/scripts/config_checks.py
     properties:
       start: {type: number}
       stop: {type: number}
@@ -59,11 +60,13 @@ definitions:
           rho: {type: number, exclusiveMinimum: 0}
           constraint_margin: {type: number, minimum: 0}
           indeterminate: {enum: [auto, eigenvalues, index, ignore]}
+  output_name:
+    enum: [theta, h, alpha_e, beta, theta_dot, h_dot, alpha_e_dot, beta_dot]
   outputs:
     type: array
     minItems: 1
     uniqueItems: true
-    items: {enum: [theta, h, alpha_e, beta, theta_dot, h_dot, alpha_e_dot, beta_dot]}
+    items: {$ref: "#/definitions/output_name"}
   speed:
     type: number
     exclusiveMinimum: 0
@@ -161,15 +164,16 @@ properties:
       R: {type: number, exclusiveMinimum: 0}
       Q:
         type: object
-        description: diagonal output weights by output name (theta, h, alpha_e, beta and their *_dot)
-        additionalProperties: false
-        patternProperties:
-          "^(theta|h|alpha_e|beta)(_dot)?$": {type: number, minimum: 0}
+        description: >
+          diagonal output weights by output name, shared by both models: each uses the names of its
+          own outputs (theta and theta_dot, the body pitch, weight the aircraft only)
+        propertyNames: {$ref: "#/definitions/output_name"}
+        additionalProperties: {type: number, minimum: 0}
       X0:
         type: object
-        additionalProperties: false
-        patternProperties:
-          "^(theta|h|alpha_e|beta)(_dot)?$": {type: number}
+        description: initial state by name, shared by both models as Q is
+        propertyNames: {$ref: "#/definitions/output_name"}
+        additionalProperties: {type: number}
       workers: {type: integer, minimum: 1, maximum: 64}
   cost_grid:
     type: object

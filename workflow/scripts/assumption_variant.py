@@ -6,15 +6,18 @@ from aeroservo.sweeps import key_results
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 c = snakemake.params.config  # noqa: F821
 w = snakemake.wildcards  # noqa: F821
-runs = {run: (c["tailoring"][run]["design0"], tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"]))
-        for run in ("airfoil", "aircraft")}
+models = {"airfoil": airfoil_from_config(c["airfoil"], c["assumptions"]),
+          "aircraft": aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
+                                           tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0))}
+runs = {run: (c["tailoring"][run]["design0"],
+              tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"], model))
+        for run, model in models.items()}
 study = c["weighting_study"]
-frame = key_results(airfoil_from_config(c["airfoil"], c["assumptions"]),
-                    aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
-                                         tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0)),
-                    **control_settings(c["control"], c["assumptions"]), airfoil_run=runs["airfoil"],
-                    aircraft_run=runs["aircraft"], a_e=adapter.linspace(study["a_e"]), U_des=study["U_des"],
-                    U_max=study["U_max"])
+# control.Q and X0 are shared: key_results gives each model the entries that name its own states
+frame = key_results(models["airfoil"], models["aircraft"],
+                    **control_settings(c["control"], c["assumptions"], models["aircraft"]),
+                    airfoil_run=runs["airfoil"], aircraft_run=runs["aircraft"], a_e=adapter.linspace(study["a_e"]),
+                    U_des=study["U_des"], U_max=study["U_max"])
 frame.insert(0, "assumption_value", str(snakemake.params.value))  # noqa: F821
 frame.insert(0, "assumption", w.assumption)
 log.info("%s = %s:\n%s", w.assumption, snakemake.params.value, frame.to_string())  # noqa: F821

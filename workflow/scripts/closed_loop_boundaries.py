@@ -10,7 +10,7 @@ a_e = adapter.linspace(p.grid["a_e"])
 models = [airfoil_from_config(p.airfoil, p.assumptions, a_e=float(x)) for x in a_e]
 labels = [{"a_e [-]": float(x)} for x in a_e]
 crossings, summary = closed_loop_boundaries(models, labels, U_des, p.grid["U_max"],
-                                            **control_settings(p.control, p.assumptions))
+                                            **control_settings(p.control, p.assumptions, models[0]))
 bad = summary[summary["lqr_status"] != "ok"]
 log.info("U_des = %g: %d designs, %d crossings; statuses other than ok:\n%s", U_des, len(summary),
          len(crossings), bad[["a_e [-]", "lqr_status"]].to_string())

@@ -10,7 +10,7 @@ p = snakemake.params  # noqa: F821
 w = snakemake.wildcards  # noqa: F821
 model = model_from_config(p.model, p.airfoil, p.aircraft, p.assumptions, tail_ratio=p.grid.get("tail_ratio"))
 a_e = np.array_split(adapter.linspace(p.grid["a_e"]), int(w.n))[int(w.chunk) - 1]
-settings = control_settings(p.control, p.assumptions)
+settings = control_settings(p.control, p.assumptions, model)
 grid = cost_grid(model, a_e, adapter.linspace(p.grid["U_des"]), settings["Q"], settings["R"], X0=settings["X0"],
                  weighting=settings["weighting"], workers=snakemake.threads)  # noqa: F821
 frame = grid.frame()

@@ -9,7 +9,7 @@ log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
 kind = "aircraft" if "aircraft" in p.keys() else "airfoil"
 model = model_from_config(kind, p.airfoil, p.get("aircraft"), p.assumptions, tail_ratio=p.run.get("tail_ratio"))
-settings = control_settings(p.control, p.assumptions)
+settings = control_settings(p.control, p.assumptions, model)
 history = pd.read_csv(snakemake.input.history)  # noqa: F821
 designs = {"initial": dict(p.run["design0"]), "final": final_design(history, list(p.run["design0"]))}
 frames = []

@@ -1,0 +1,162 @@
+"""Start-up checks of the pipeline's YAML files (the config and the studies): read as written, or
+rejected before any job runs, naming the file, line and column or the key.
+
+No science here; used by the Snakefile and workflow/rules/common.smk. What is checked:
+
+- the YAML itself (:func:`load_yaml`): parse errors, duplicate keys, an empty file and a document
+  that is not a mapping, each named by file, line and column;
+- the values (:func:`config_errors`): the JSON schema, with an integer that must be written as an
+  integer (JSON schema's ``integer`` takes 41.0), a grid whose ends differ (keyword
+  ``x-nonzero-span`` in the schema), every number finite (no .nan or .inf anywhere), no more
+  cost-grid chunks than shear-centre rows, and design speeds whose file labels differ.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+from decimal import Decimal
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+__all__ = ["ConfigError", "load_yaml", "udes_label", "config_errors", "check_config"]
+
+
+class ConfigError(ValueError):
+    """A YAML file or a configuration value the pipeline cannot take (the message says where)."""
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, except that a key given twice in one mapping is an error (PyYAML
+    keeps the last value silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue  # keys merged in with << may be overridden
+            key = self.construct_object(key_node, deep=True)
+            try:
+                first = seen.setdefault(key, key_node.start_mark)
+            except TypeError:
+                continue  # an unhashable key: the base class reports it
+            if first is not key_node.start_mark:
+                raise yaml.MarkedYAMLError(problem=f"duplicate key {key!r} (first given at line {first.line + 1}, "
+                                                   f"column {first.column + 1})", problem_mark=key_node.start_mark)
+        return super().construct_mapping(node, deep=deep)
+
+
+def _where(path, mark) -> str:
+    return f"{path}, line {mark.line + 1}, column {mark.column + 1}"
+
+
+def load_yaml(path, what: str = "file", name=None) -> dict:
+    """The mapping in the YAML file ``path``, read strictly.
+
+    Parameters
+    ----------
+    path : str or Path
+    what : str
+        What the file holds, for the messages (e.g. "a study: keys description, base, products").
+    name : str, optional
+        The file as the messages name it (default ``path``).
+
+    Raises
+    ------
+    ConfigError
+        For text that is not UTF-8, YAML that does not parse, a duplicate key, an empty file or a
+        document that is not a mapping, naming the file, line and column.
+    """
+    path, name = Path(path), name or path
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise ConfigError(f"{name}: not UTF-8 text (byte {error.start})") from None
+    loader = _StrictLoader(text)
+    try:
+        node = loader.get_single_node()
+        data = None if node is None else loader.construct_document(node)
+    except yaml.MarkedYAMLError as error:
+        context = "" if error.context_mark is None else f" ({error.context}: {_where(name, error.context_mark)})"
+        raise ConfigError(f"{_where(name, error.problem_mark or error.context_mark)}: {error.problem}{context}") from None
+    except yaml.YAMLError as error:
+        raise ConfigError(f"{name}: not valid YAML ({error})") from None
+    finally:
+        loader.dispose()
+    if node is None:
+        raise ConfigError(f"{name}, line 1, column 1: the file is empty; it must be a mapping ({what})")
+    if not isinstance(data, dict):
+        kind = "list" if isinstance(data, list) else f"single value {data!r}"
+        raise ConfigError(f"{_where(name, node.start_mark)}: the document is a {kind}; it must be a mapping ({what})")
+    return data
+
+
+def udes_label(U) -> str:
+    """The file label of a design speed: the shortest decimal that reads back as the same float,
+    with at least one decimal (6 -> "6.0" as in fig06_udes6.0.png, 6.25 -> "6.25")."""
+    text = format(Decimal(repr(float(U))), "f")
+    return text if "." in text else text + ".0"
+
+
+def _is_integer(_checker, value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _nonzero_span(_validator, enabled, instance, _schema):
+    if enabled and isinstance(instance, dict) and "start" in instance and instance.get("start") == instance.get("stop"):
+        yield jsonschema.ValidationError(f"start == stop == {instance['start']!r}: a grid of num points needs "
+                                         "start != stop")
+
+
+def _validator(schema):
+    base = jsonschema.validators.validator_for(schema)
+    strict = jsonschema.validators.extend(
+        base, validators={"x-nonzero-span": _nonzero_span},
+        type_checker=base.TYPE_CHECKER.redefine("integer", _is_integer))
+    return strict(schema)
+
+
+def _key(path) -> str:
+    return ".".join(map(str, path)) or "(top level)"
+
+
+def _nonfinite(node, path=()):
+    if isinstance(node, dict):
+        for key, value in node.items():
+            yield from _nonfinite(value, path + (key,))
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            yield from _nonfinite(value, path + (i,))
+    elif isinstance(node, numbers.Real) and not math.isfinite(node):
+        yield f"{_key(path)} = {node!r}: every number must be finite"
+
+
+def _cross_field_errors(config):
+    for model, grid in (config.get("cost_grid") or {}).items():
+        rows, chunks = grid.get("a_e", {}).get("num"), grid.get("chunks")
+        if _is_integer(None, rows) and _is_integer(None, chunks) and chunks > rows:
+            yield (f"cost_grid.{model}.chunks = {chunks}: more chunks than shear-centre rows "
+                   f"(cost_grid.{model}.a_e.num = {rows}); use at most {rows}")
+    speeds = (config.get("closed_loop") or {}).get("U_des") or []
+    labels = [udes_label(U) for U in speeds if isinstance(U, numbers.Real)]
+    if len(set(labels)) != len(labels):
+        yield f"closed_loop.U_des = {speeds!r}: two design speeds have the same file label ({labels})"
+
+
+def config_errors(config, schema) -> list:
+    """Every reason why ``config`` is not a valid configuration under ``schema`` (a mapping), as
+    ``"<key>: <message>"`` lines; empty if it is valid."""
+    found = list(_nonfinite(config))
+    for error in sorted(_validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
+        found.append(f"{_key(error.absolute_path)}: {error.message}")
+    if not found:
+        found = list(_cross_field_errors(config))
+    return found
+
+
+def check_config(config, schema, where: str) -> None:
+    """Raise :class:`ConfigError` listing :func:`config_errors`, prefixed with ``where``."""
+    found = config_errors(config, schema)
+    if found:
+        raise ConfigError(f"{where}: invalid configuration:\n  " + "\n  ".join(found))
