@@ -31,7 +31,8 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     weightings : sequence of str
         Conventions to compare (see :mod:`aeroservo.control`).
     X0 : mapping
-        Initial state of the cost, read in each convention's units.
+        Initial state of the cost, read in each convention's units; shared by both models, each
+        takes the entries that name its own states (:func:`aeroservo.cases.entries_for`).
     a_e : 1-D array_like
         Shear-centre positions for the closed-loop envelope (Fig. 6) [-].
     U_des, U_max : float
@@ -53,7 +54,7 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     for w in weightings:
         models = [airfoil.with_(a_e=float(x)) for x in a_e]
         _, summary = closed_loop_boundaries(models, [{"a_e [-]": float(x)} for x in a_e], U_des, U_max,
-                                            X0=X0, weighting=w)
+                                            X0=entries_for(airfoil, X0), weighting=w)
         open_ = np.array([stability_boundaries(m, U_max).stable_up_to for m in models])
         gain = summary["stable_up_to [-]"].to_numpy() - open_
         best = int(np.nanargmax(summary["stable_up_to [-]"].to_numpy()))
@@ -72,7 +73,7 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
              f"{closed_div_0:.2f} ({open_div_0:.2f})", "below the open-loop divergence speed",
              bool(closed_div_0 < open_div_0)),
         ]
-        grid = cost_grid(aircraft, list(ridge_a_e), U_ridge, X0=X0, weighting=w)
+        grid = cost_grid(aircraft, list(ridge_a_e), U_ridge, X0=entries_for(aircraft, X0), weighting=w)
         ridges = [_ridge_speed(grid.J[i], U_ridge) for i in range(len(ridge_a_e))]
         in_band = [7.0 <= r <= 8.0 for r in ridges]
         rows.append((w, "aircraft: cost ridge speed at a_e = " + ", ".join(f"{x:g}" for x in ridge_a_e),

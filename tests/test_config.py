@@ -1,0 +1,207 @@
+"""The configuration and the studies are read as written, or rejected at start-up naming the file,
+line and column or the key, before any job and leaving nothing behind (issue 11, sections 2 and 6)."""
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from aeroservo.cases import airfoil_from_config, aircraft_from_config, control_settings, tailoring_settings
+from aeroservo.control import cost_grid
+from aeroservo.tailoring import validate_settings
+from config_checks import ConfigError, config_errors, load_yaml, udes_label
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = "workflow/config/config.yaml"
+SCHEMA = load_yaml(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+
+
+def _copy_project(tmp_path):
+    for name in ("Snakefile", "workflow", "src", "paper", "results/reference", "environment.lock"):
+        src, dst = ROOT / name, tmp_path / name
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, dst, **({"ignore": shutil.ignore_patterns(
+            "__pycache__")} if src.is_dir() else {}))
+    return tmp_path
+
+
+def _dry_run(project, *args, python=sys.executable):
+    result = subprocess.run([python, "-m", "snakemake", "-n", *args], cwd=project, capture_output=True, text=True)
+    return result.returncode, result.stdout + result.stderr
+
+
+def _assert_rejected(project, *needles):
+    code, message = _dry_run(project)
+    assert code != 0, message
+    for needle in needles:
+        assert needle in message, message
+    written = [p for p in (project / "results").rglob("*") if p.is_file() and "reference" not in p.parts]
+    assert written == [], "a rejected config must leave no output behind"
+
+
+def _config_text(old, new):
+    text = (ROOT / CONFIG).read_text()
+    assert text.count(old) >= 1, old
+    return text.replace(old, new, 1)
+
+
+def _parsed(old, new):
+    return yaml.safe_load(_config_text(old, new))
+
+
+# --- values: read as written or rejected naming the key (fast, no Snakemake) ------------------
+
+COST_AIRFOIL = "  airfoil:                 # Fig. 5\n    a_e: {start: -0.6, stop: 0.2, num: 81}"
+CLOSED_LOOP_A_E = "  U_des: [6.0, 5.5, 6.5]\n  a_e: {start: -0.6, stop: 0.2, num: 81}"
+
+
+@pytest.mark.parametrize("old, new, needle", [
+    (COST_AIRFOIL, COST_AIRFOIL.replace("num: 81", "num: 41.0"), "cost_grid.airfoil.a_e.num: 41.0 is not of type 'integer'"),
+    ("chunks: 2\n\n# Fig. 6", "chunks: 3.0\n\n# Fig. 6", "cost_grid.airfoil.chunks: 3.0 is not of type 'integer'"),
+    (CLOSED_LOOP_A_E, CLOSED_LOOP_A_E.replace("num: 81", "num: 81.0"), "closed_loop.a_e.num: 81.0"),
+    ("alpha_e: 0.1745", "alpha_e: .nan", "control.X0.alpha_e = nan: every number must be finite"),
+    ("mu: 40.0", "mu: .inf", "airfoil.mu = inf"),
+    ("alternatives: [0.3, 1.0]", "alternatives: [0.3, .nan]", "assumptions.actuator_damping.alternatives.1 = nan"),
+    ("Q: {}", "Q: {phi: 2.0}", "'phi' is not one of ['theta', 'h'"),
+    ("U_des: {start: 1.0, stop: 10.0, num: 81}\n    chunks: 2\n\n# Fig. 6",
+     "U_des: {start: 1.0, stop: 1.0, num: 81}\n    chunks: 2\n\n# Fig. 6", "cost_grid.airfoil.U_des: start == stop"),
+    (COST_AIRFOIL, COST_AIRFOIL.replace("num: 81", "num: 1"), "cost_grid.airfoil.a_e.num: 1 is less than the minimum of 2"),
+    ("chunks: 2\n\n# Fig. 6", "chunks: 82\n\n# Fig. 6", "cost_grid.airfoil.chunks = 82: more chunks than shear-centre rows"),
+    ("U_des: [6.0, 5.5, 6.5]", "U_des: [6.0, 6.00, 5.5]", "closed_loop.U_des: [6.0, 6.0, 5.5] has non-unique elements"),
+])
+def test_a_value_that_would_be_misread_is_rejected_naming_the_key(old, new, needle):
+    errors = config_errors(_parsed(old, new), SCHEMA)
+    assert any(needle in e for e in errors), errors
+
+
+def test_the_paper_config_is_valid():
+    assert config_errors(yaml.safe_load((ROOT / CONFIG).read_text()), SCHEMA) == []
+
+
+@pytest.mark.parametrize("U, label", [(6.0, "6.0"), (6, "6.0"), (5.5, "5.5"), (6.25, "6.25"), (6.04, "6.04"),
+                                      (10.0, "10.0"), (0.00001, "0.00001")])
+def test_a_design_speed_label_carries_the_value_exactly(U, label):
+    assert udes_label(U) == label and float(label) == U
+
+
+def test_q_theta_is_the_aircraft_body_pitch_weight_and_the_airfoil_runs_without_it():
+    c = _parsed("Q: {}", "Q: {theta: 2.0}")
+    c["control"]["X0"]["theta"] = 0.05
+    assert config_errors(c, SCHEMA) == []
+    airfoil = airfoil_from_config(c["airfoil"], c["assumptions"])
+    aircraft = aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"])
+    for_airfoil = control_settings(c["control"], c["assumptions"], airfoil)
+    assert for_airfoil["Q"] is None and "theta" not in for_airfoil["X0"]
+    for_aircraft = control_settings(c["control"], c["assumptions"], aircraft)
+    assert for_aircraft["Q"] == {"theta": 2.0} and for_aircraft["X0"]["theta"] == 0.05
+    weighted = cost_grid(aircraft, [-0.4], [6.0], X0=for_aircraft["X0"], Q=for_aircraft["Q"])
+    plain = cost_grid(aircraft, [-0.4], [6.0], X0=for_aircraft["X0"])
+    assert weighted.J[0, 0] != plain.J[0, 0]  # the weight reaches the aircraft's law
+    for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):
+        entry = c["tailoring"][run]
+        validate_settings(model, entry["design0"], tailoring_settings(entry, c["control"], c["assumptions"], model))
+
+
+# --- YAML files: strict reading, named by file, line and column -------------------------------
+
+@pytest.mark.parametrize("text, needle", [
+    ("a: 1\nb: 2\na: 3\n", "line 3, column 1: duplicate key 'a' (first given at line 1, column 1)"),
+    ("a:\n  b: 1\n  b: 2\n", "line 3, column 3: duplicate key 'b'"),
+    ("", "line 1, column 1: the file is empty"),
+    ("# only a comment\n", "line 1, column 1: the file is empty"),
+    ("a: [1, 2\nb: 3\n", "line 2, column 2"),
+    ("- a\n- b\n", "line 1, column 1: the document is a list; it must be a mapping"),
+    ("42\n", "the document is a single value 42"),
+])
+def test_a_yaml_file_that_would_be_misread_is_rejected_naming_file_line_and_column(tmp_path, text, needle):
+    path = tmp_path / "some.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match="some.yaml") as error:
+        load_yaml(path)
+    assert needle in str(error.value)
+
+
+def test_keys_merged_in_with_an_anchor_may_be_overridden(tmp_path):
+    path = tmp_path / "anchors.yaml"
+    path.write_text("base: &b {x: 1, y: 2}\nother:\n  <<: *b\n  y: 3\n")
+    assert load_yaml(path)["other"] == {"x": 1, "y": 3}
+
+
+# --- start-up: the pipeline stops before any job (Snakemake dry runs) -------------------------
+
+@pytest.mark.parametrize("old, new, needles", [
+    ("  mu: 40.0\n", "  mu: 40.0\n  mu: 80.0\n", [f"{CONFIG}, line 10, column 3: duplicate key 'mu'"]),
+    ("  mu: 40.0\n", "  mu: [40.0\n", [f"{CONFIG}, line 10, column 4"]),
+    (COST_AIRFOIL, COST_AIRFOIL.replace("num: 81", "num: 41.0"), ["cost_grid.airfoil.a_e.num: 41.0"]),
+    ("alpha_e: 0.1745", "alpha_e: .nan", ["control.X0.alpha_e = nan"]),
+])
+def test_a_bad_config_file_stops_the_pipeline_at_start_up(tmp_path, old, new, needles):
+    project = _copy_project(tmp_path)
+    (project / CONFIG).write_text(_config_text(old, new))
+    _assert_rejected(project, *needles)
+
+
+def test_an_empty_config_file_stops_the_pipeline_naming_it(tmp_path):
+    project = _copy_project(tmp_path)
+    (project / CONFIG).write_text("")
+    _assert_rejected(project, f"{CONFIG}, line 1, column 1: the file is empty")
+
+
+@pytest.mark.parametrize("name, text, needles", [
+    ("listed.yaml", "- description: a list\n- base: airfoil\n", ["workflow/studies/listed.yaml, line 1, column 1",
+                                                                 "the document is a list"]),
+    ("twice.yaml", "description: a study given a key twice\nbase: airfoil\nbase: aircraft\nproducts: [boundaries]\n",
+     ["workflow/studies/twice.yaml, line 3, column 1: duplicate key 'base'"]),
+    ("blank.yaml", "", ["workflow/studies/blank.yaml, line 1, column 1: the file is empty"]),
+    ("broken.yml", 'description: "unterminated\nbase: airfoil\n', ["workflow/studies/broken.yml, line 3, column 1"]),
+    ("odd.yaml", "description: a study with an infinite mass ratio\nbase: airfoil\nproducts: [boundaries]\n"
+     "overrides: {airfoil: {mu: .inf}}\n", ["study 'odd'", "overrides.airfoil.mu = inf"]),
+])
+def test_a_bad_study_file_stops_the_pipeline_naming_it(tmp_path, name, text, needles):
+    project = _copy_project(tmp_path)
+    (project / "workflow" / "studies" / name).write_text(text)
+    _assert_rejected(project, *needles)
+
+
+def test_a_study_saved_as_yml_is_read_like_yaml_and_one_name_needs_one_file(tmp_path):
+    project = _copy_project(tmp_path)
+    study = "description: a study saved with the yml extension\nbase: airfoil\nproducts: [boundaries]\n"
+    (project / "workflow" / "studies" / "short_ext.yml").write_text(study)
+    code, message = _dry_run(project, "short_ext")
+    assert code == 0 and "results/studies/short_ext/figures/fig06.png" in message, message
+    (project / "workflow" / "studies" / "short_ext.yaml").write_text(study)
+    _assert_rejected(project, "short_ext", "two files")
+
+
+def test_design_speed_files_carry_the_configured_value(tmp_path):
+    project = _copy_project(tmp_path)
+    (project / CONFIG).write_text(_config_text("U_des: [6.0, 5.5, 6.5]", "U_des: [6.25, 6.0, 6.04]"))
+    code, message = _dry_run(project, "--forceall")
+    assert code == 0, message
+    for label in ("6.25", "6.0", "6.04"):
+        assert f"results/figures/fig06_udes{label}.png" in message
+    assert "udes6.2." not in message and "udes6.2_" not in message
+
+
+def test_q_theta_in_the_config_passes_start_up(tmp_path):
+    project = _copy_project(tmp_path)
+    (project / CONFIG).write_text(_config_text("Q: {}", "Q: {theta: 2.0}"))
+    code, message = _dry_run(project)
+    assert code == 0, message
+
+
+def test_jobs_run_in_a_clone_and_venv_whose_paths_have_a_space(tmp_path):
+    """Snakemake runs ``script:`` jobs with the interpreter's path unquoted (exit status 127)."""
+    spaced = tmp_path / "a clone"
+    project = _copy_project(spaced)
+    (spaced / "the venv").symlink_to(Path(sys.prefix), target_is_directory=True)
+    python = spaced / "the venv" / "bin" / Path(sys.executable).name
+    target = "results/data/fig01_geometry.csv"
+    env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+    result = subprocess.run([str(python), "-m", "snakemake", "-j1", target], cwd=project, capture_output=True,
+                            text=True, env=env)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert (project / target).is_file()
