@@ -9,7 +9,7 @@ from snakemake.utils import min_version
 
 min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/workflow/scripts")
-from config_checks import ConfigError, check_config, load_yaml  # noqa: E402
+from config_checks import ConfigError, load_yaml  # noqa: E402
 
 CONFIG_FILE = "workflow/config/config.yaml"
 # Snakemake's own reader takes a duplicate key silently and names no line: read every config
@@ -25,12 +25,7 @@ except ConfigError as error:
 configfile: CONFIG_FILE
 
 
-try:
-    check_config(config, load_yaml(f"{workflow.basedir}/workflow/schemas/config.schema.yaml"), "config")
-except ConfigError as error:
-    raise WorkflowError(str(error)) from None
-
-
+# the values are validated in common.smk, with every study's (config_checks.check_config)
 include: "workflow/rules/common.smk"
 include: "workflow/rules/control.smk"
 include: "workflow/rules/targets.smk"

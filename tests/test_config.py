@@ -144,6 +144,13 @@ def test_a_bad_config_file_stops_the_pipeline_at_start_up(tmp_path, old, new, ne
     _assert_rejected(project, *needles)
 
 
+def test_a_config_file_given_on_the_command_line_is_read_strictly_too(tmp_path):
+    project = _copy_project(tmp_path)
+    (project / "extra.yaml").write_text("control:\n  R: 1.0\n  R: 2.0\n")
+    code, message = _dry_run(project, "--configfile", "extra.yaml")
+    assert code != 0 and "extra.yaml, line 3, column 3: duplicate key 'R'" in message, message
+
+
 def test_an_empty_config_file_stops_the_pipeline_naming_it(tmp_path):
     project = _copy_project(tmp_path)
     (project / CONFIG).write_text("")

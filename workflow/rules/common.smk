@@ -110,8 +110,12 @@ def load_studies():
     import copy
     import re
 
-    check_models(config, "config")
     config_schema, study_schema = load_yaml(CONFIG_SCHEMA), load_yaml(STUDY_SCHEMA)
+    try:
+        check_config(config, config_schema, "config")
+    except ConfigError as error:
+        raise WorkflowError(str(error)) from None
+    check_models(config, "config")
     # a study's target rule is named after it, so it must not take a pipeline rule's name
     rule_names = {"all"} | {m.group(1) for smk in (ROOT / "workflow" / "rules").glob("*.smk")
                             for m in re.finditer(r"^rule\s+(\w+)\s*:", smk.read_text(), re.M)}

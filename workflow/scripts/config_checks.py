@@ -7,8 +7,10 @@ No science here; used by the Snakefile and workflow/rules/common.smk. What is ch
   that is not a mapping, each named by file, line and column;
 - the values (:func:`config_errors`): the JSON schema, with an integer that must be written as an
   integer (JSON schema's ``integer`` takes 41.0), a grid whose ends differ (keyword
-  ``x-nonzero-span`` in the schema), every number finite (no .nan or .inf anywhere), no more
-  cost-grid chunks than shear-centre rows, and design speeds whose file labels differ.
+  ``x-nonzero-span`` in the schema), every number finite (no .nan or .inf anywhere) and no more
+  cost-grid chunks than shear-centre rows;
+- the file label of a design speed (:func:`udes_label`) is the value exactly, so distinct speeds
+  (the schema makes ``closed_loop.U_des`` unique) never share a file.
 """
 from __future__ import annotations
 
@@ -51,13 +53,13 @@ def _where(path, mark) -> str:
     return f"{path}, line {mark.line + 1}, column {mark.column + 1}"
 
 
-def load_yaml(path, what: str = "file", name=None) -> dict:
+def load_yaml(path, what: str = "", name=None) -> dict:
     """The mapping in the YAML file ``path``, read strictly.
 
     Parameters
     ----------
     path : str or Path
-    what : str
+    what : str, optional
         What the file holds, for the messages (e.g. "a study: keys description, base, products").
     name : str, optional
         The file as the messages name it (default ``path``).
@@ -84,11 +86,12 @@ def load_yaml(path, what: str = "file", name=None) -> dict:
         raise ConfigError(f"{name}: not valid YAML ({error})") from None
     finally:
         loader.dispose()
+    holds = f" ({what})" if what else ""
     if node is None:
-        raise ConfigError(f"{name}, line 1, column 1: the file is empty; it must be a mapping ({what})")
+        raise ConfigError(f"{name}, line 1, column 1: the file is empty; it must be a mapping{holds}")
     if not isinstance(data, dict):
         kind = "list" if isinstance(data, list) else f"single value {data!r}"
-        raise ConfigError(f"{_where(name, node.start_mark)}: the document is a {kind}; it must be a mapping ({what})")
+        raise ConfigError(f"{_where(name, node.start_mark)}: the document is a {kind}; it must be a mapping{holds}")
     return data
 
 
@@ -99,7 +102,7 @@ def udes_label(U) -> str:
     return text if "." in text else text + ".0"
 
 
-def _is_integer(_checker, value) -> bool:
+def _is_int(value) -> bool:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
@@ -113,7 +116,7 @@ def _validator(schema):
     base = jsonschema.validators.validator_for(schema)
     strict = jsonschema.validators.extend(
         base, validators={"x-nonzero-span": _nonzero_span},
-        type_checker=base.TYPE_CHECKER.redefine("integer", _is_integer))
+        type_checker=base.TYPE_CHECKER.redefine("integer", lambda _checker, value: _is_int(value)))
     return strict(schema)
 
 
@@ -132,16 +135,13 @@ def _nonfinite(node, path=()):
         yield f"{_key(path)} = {node!r}: every number must be finite"
 
 
-def _cross_field_errors(config):
+def _chunk_errors(config):
+    """A chunk is a job of shear-centre rows; an empty one fails inside the job."""
     for model, grid in (config.get("cost_grid") or {}).items():
-        rows, chunks = grid.get("a_e", {}).get("num"), grid.get("chunks")
-        if _is_integer(None, rows) and _is_integer(None, chunks) and chunks > rows:
+        rows, chunks = grid["a_e"]["num"], grid["chunks"]
+        if chunks > rows:
             yield (f"cost_grid.{model}.chunks = {chunks}: more chunks than shear-centre rows "
                    f"(cost_grid.{model}.a_e.num = {rows}); use at most {rows}")
-    speeds = (config.get("closed_loop") or {}).get("U_des") or []
-    labels = [udes_label(U) for U in speeds if isinstance(U, numbers.Real)]
-    if len(set(labels)) != len(labels):
-        yield f"closed_loop.U_des = {speeds!r}: two design speeds have the same file label ({labels})"
 
 
 def config_errors(config, schema) -> list:
@@ -150,8 +150,8 @@ def config_errors(config, schema) -> list:
     found = list(_nonfinite(config))
     for error in sorted(_validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
         found.append(f"{_key(error.absolute_path)}: {error.message}")
-    if not found:
-        found = list(_cross_field_errors(config))
+    if not found:  # the schema holds: the cross-field checks can rely on it
+        found = list(_chunk_errors(config))
     return found
 
 
