@@ -1,5 +1,5 @@
 # aeroservo: rebuilds every figure of Zeiler & Weisshaar (1988) from the functions in src/.
-# This file validates the configuration and includes the pipeline's stages; the one rule here
+# This file reads the configuration strictly and includes the pipeline's stages; the one rule here
 # is the default target, because Snakemake ignores a default target defined in an included
 # file (snakemake/snakemake#2773). Its inputs are listed in workflow/rules/targets.smk.
 import os

@@ -1,5 +1,5 @@
-# Helpers shared by every stage: src dependency tracking, the environment of jobs, and the
-# models built from the validated config (so a bad value fails at start-up, naming its key).
+# Helpers shared by every stage: src dependency tracking, the environment of jobs, the config
+# and study validation, and the models built from them (a bad value fails at start-up, naming its key).
 import ast
 import os
 import shlex
