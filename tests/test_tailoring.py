@@ -243,7 +243,7 @@ def test_airfoil_cycle_is_fast():
     ({"free": ["x_bar"]}, "free"),
     ({"free": {"default": ["a_e"], "overrides": {"2-1": ["a_e"]}}}, "free.overrides"),
     ({"free": {"default": ["a_e"], "overrides": {"1-3": ["a_e"], "3-4": ["U_des"]}}}, "free.overrides"),
-    ({"max_cycles": 0}, "max_cycles"),
+    ({"max_cycles": -1}, "max_cycles"),
     ({"convergence": {"tol": -1}}, "convergence.tol"),
     ({"no_progress": {"tol": 0.1}}, "no_progress"),
     ({"rho": -1}, "rho"),

@@ -19,6 +19,18 @@ Verdicts (:data:`VERDICTS`):
     a table the check needs is not produced by the pipeline (e.g. a configuration that drops
     a product). This is the only verdict a missing file gives.
 
+Each check also gives a *discrepancy* [-], the claim as a score (:func:`score_claims`), on one
+scale for every check:
+
+- 0 exactly when the verdict is ``reproduced``;
+- where the paper states a number, a location or a cycle: ``2 - 1/r`` with ``r`` the distance
+  from the paper's value divided by the check's own tolerance for ``reproduced`` (the one in
+  its docstring), floored at 1. So 1 is a miss at the edge of the tolerance, and the value
+  grows with the distance towards 2;
+- a miss without a number: 1 for a ``qualitatively`` verdict, 2 for ``not`` (feature absent
+  or contradicted), which stays the largest value any check gives;
+- NaN only for ``pending``.
+
 All functions are pure: no file is read or written here (the adapter
 ``workflow/scripts/evaluate_claims.py`` does that), and a check never looks at any table other
 than the ones it declares.
@@ -44,12 +56,18 @@ __all__ = [
     "VERDICTS",
     "CLAIM_TABLE_COLUMNS",
     "RESULT_COLUMNS",
+    "QUALITATIVE_MISS",
+    "ABSENT",
+    "SCORE_COLUMNS",
+    "discrepancy",
     "ClaimCheck",
     "Claim",
     "CLAIMS",
     "source_files",
+    "claims_at",
     "check_claim",
     "evaluate_claims",
+    "score_claims",
 ]
 
 VERDICTS = ("reproduced", "qualitatively", "not", "pending")
@@ -59,6 +77,39 @@ CLAIM_TABLE_COLUMNS = ("id", "figure", "statement", "paper_value", "project_valu
 #: Columns of the computed table ``results/claims.csv``.
 RESULT_COLUMNS = ("id", "figure", "statement", "paper_value", "project_value", "verdict", "explanation",
                   "source_file", "evidence", "recorded_project_value", "recorded_verdict", "verdict_changed")
+
+
+#: Discrepancy of a miss without a number: a ``qualitatively`` verdict, and a ``not`` one.
+QUALITATIVE_MISS = 1.0
+ABSENT = 2.0
+#: Columns of :func:`score_claims`.
+SCORE_COLUMNS = ("id", "figure", "verdict", "discrepancy [-]", "project_value", "evidence")
+
+
+def discrepancy(verdict: str, ratio: float | None = None) -> float:
+    """The discrepancy [-] of a verdict (module docstring).
+
+    Parameters
+    ----------
+    verdict : str
+        One of :data:`VERDICTS`.
+    ratio : float, optional
+        Distance from the paper's value over the check's tolerance [-] (inf: the feature is
+        absent); None for a check without a number.
+
+    Returns
+    -------
+    float
+        0 for ``reproduced``, NaN for ``pending``, else ``2 - 1/max(ratio, 1)`` or, without a
+        ratio, :data:`QUALITATIVE_MISS` / :data:`ABSENT`.
+    """
+    if verdict == "reproduced":
+        return 0.0
+    if verdict == "pending":
+        return math.nan
+    if ratio is None or math.isnan(ratio):
+        return QUALITATIVE_MISS if verdict == "qualitatively" else ABSENT
+    return ABSENT - 1.0 / max(float(ratio), 1.0)
 
 
 @dataclass(frozen=True)
@@ -73,15 +124,26 @@ class ClaimCheck:
         One of :data:`VERDICTS`.
     evidence : str
         How the value was computed and which threshold decided the verdict.
+    discrepancy : float, optional
+        Distance from the paper's statement [-] (module docstring); omitted, it is
+        :func:`discrepancy` of the verdict alone. 0 exactly when reproduced, NaN exactly when
+        pending.
     """
 
     project_value: str
     verdict: str
     evidence: str
+    discrepancy: float | None = None
 
     def __post_init__(self):
         if self.verdict not in VERDICTS:
             raise ValueError(f"invalid verdict {self.verdict!r}: must be one of {VERDICTS}")
+        if self.discrepancy is None:
+            object.__setattr__(self, "discrepancy", discrepancy(self.verdict))
+        d = float(self.discrepancy)
+        if (d == 0) != (self.verdict == "reproduced") or math.isnan(d) != (self.verdict == "pending") or d < 0:
+            raise ValueError(f"invalid discrepancy {d!r} for verdict {self.verdict!r}: 0 exactly when reproduced, "
+                             "NaN exactly when pending, positive otherwise")
 
 
 @dataclass(frozen=True)
@@ -98,23 +160,27 @@ class Claim:
         File names under ``results/data/`` the check reads.
     check : callable
         ``check(data, context) -> ClaimCheck``; ``data`` maps each source name to its table.
+    initial_cycle_only : bool
+        True when the check reads only cycle 0 of the tailoring histories among its sources
+        (the initial design), so a history of one row decides it.
     """
 
     id: str
     figure: str
     sources: tuple[str, ...]
     check: Callable[[Mapping[str, pd.DataFrame], Mapping], ClaimCheck]
+    initial_cycle_only: bool = False
 
 
 #: Every check, by claim id, in the order of ``paper/claims.csv``.
 CLAIMS: dict[str, Claim] = {}
 
 
-def _claim(claim_id: str, figure: str, *sources: str):
+def _claim(claim_id: str, figure: str, *sources: str, initial_cycle_only: bool = False):
     def register(function):
         if claim_id in CLAIMS:
             raise ValueError(f"claim id {claim_id!r} registered twice")
-        CLAIMS[claim_id] = Claim(claim_id, figure, tuple(sources), function)
+        CLAIMS[claim_id] = Claim(claim_id, figure, tuple(sources), function, initial_cycle_only)
         return function
 
     return register
@@ -129,6 +195,36 @@ def source_files() -> list[str]:
         Names relative to ``results/data/`` (e.g. ``"fig03_cost.csv"``).
     """
     return sorted({name for claim in CLAIMS.values() for name in claim.sources})
+
+
+def claims_at(fidelity: str) -> tuple[str, ...]:
+    """Ids of the claims the tables of ``fidelity`` decide (:func:`aeroservo.products.claim_tables`).
+
+    Derived from what each check reads: at ``"screen"`` no table made from a tailoring run's
+    final design, and of the tailoring histories cycle 0 only (:attr:`Claim.initial_cycle_only`).
+
+    Parameters
+    ----------
+    fidelity : {"screen", "full"}
+
+    Returns
+    -------
+    tuple of str
+        In registry order (that of ``paper/claims.csv``).
+    """
+    from .products import FIDELITIES, FINAL_DESIGN_TABLES, HISTORY_TABLES
+
+    if fidelity not in FIDELITIES:
+        raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
+    if fidelity == "full":
+        return tuple(CLAIMS)
+    histories = set(HISTORY_TABLES.values())
+
+    def screenable(claim: Claim) -> bool:
+        return (not set(claim.sources) & set(FINAL_DESIGN_TABLES)
+                and (claim.initial_cycle_only or not set(claim.sources) & histories))
+
+    return tuple(claim.id for claim in CLAIMS.values() if screenable(claim))
 
 
 # --------------------------------------------------------------------------------------------
@@ -725,7 +821,7 @@ def fig08_alpha_zero_moves_left(data, context) -> ClaimCheck:
 # --------------------------------------------------------------------------------------------
 
 
-@_claim("fig07_initial_objective", "fig07", AIRFOIL_HISTORY)
+@_claim("fig07_initial_objective", "fig07", AIRFOIL_HISTORY, initial_cycle_only=True)
 def fig07_initial_objective(data, context) -> ClaimCheck:
     """From (-0.4, 6.0) the first objective speed is 7. Reproduced if cycle 0's objective is 7."""
     h = _history(data, AIRFOIL_HISTORY)
@@ -837,7 +933,7 @@ def fig09_final_two_flutter_modes(data, context) -> ClaimCheck:
 # --------------------------------------------------------------------------------------------
 
 
-@_claim("fig10_initial_objective", "fig10", AIRCRAFT_HISTORY)
+@_claim("fig10_initial_objective", "fig10", AIRCRAFT_HISTORY, initial_cycle_only=True)
 def fig10_initial_objective(data, context) -> ClaimCheck:
     """The initial design is unstable at 4 and 5 (first objective 4). Reproduced if cycle 0's
     objective is 4 and F_s(5) > 0."""
@@ -990,7 +1086,7 @@ def fig13_hump_near_5(data, context) -> ClaimCheck:
     return ClaimCheck(value, "reproduced" if humps or -1.0 <= sigma5 <= 0 else "not", "last row")
 
 
-@_claim("fig13_initial_divergence_4_5", "fig13", AIRCRAFT_HISTORY)
+@_claim("fig13_initial_divergence_4_5", "fig13", AIRCRAFT_HISTORY, initial_cycle_only=True)
 def fig13_initial_divergence_4_5(data, context) -> ClaimCheck:
     """The initial design's instabilities at 4 and 5 are divergences introduced by the law.
     From cycle 0's closed-loop crossings: reproduced if the first onset below 5 is a
@@ -1101,3 +1197,39 @@ def evaluate_claims(table: pd.DataFrame, data: Mapping[str, pd.DataFrame | None]
             "verdict_changed": result.verdict != recorded,
         })
     return pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
+
+
+def score_claims(tables: Mapping[str, pd.DataFrame | None], context: Mapping, ids=None) -> pd.DataFrame:
+    """The claims as a score: each check's verdict and discrepancy, from in-memory tables.
+
+    Parameters
+    ----------
+    tables : mapping of str to DataFrame or None
+        Tables by file name (as :func:`aeroservo.products.claim_tables` makes them); a missing
+        one makes its claims ``pending``.
+    context : mapping
+        See :func:`check_claim`.
+    ids : iterable of str, optional
+        Claims to score, in that order; default every registered claim.
+
+    Returns
+    -------
+    DataFrame
+        Columns :data:`SCORE_COLUMNS`, one row per claim; ``discrepancy [-]`` as in the module
+        docstring (0 exactly when reproduced, NaN exactly when pending).
+
+    Raises
+    ------
+    KeyError
+        For an id without a check.
+    """
+    ids = list(CLAIMS) if ids is None else list(ids)
+    unknown = [i for i in ids if i not in CLAIMS]
+    if unknown:
+        raise KeyError(f"claim id(s) without a check in aeroservo.claims: {unknown}")
+    rows = []
+    for claim_id in ids:
+        result = check_claim(claim_id, tables, context)
+        rows.append((claim_id, CLAIMS[claim_id].figure, result.verdict, float(result.discrepancy),
+                     result.project_value, result.evidence))
+    return pd.DataFrame(rows, columns=list(SCORE_COLUMNS))

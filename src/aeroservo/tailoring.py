@@ -335,8 +335,8 @@ def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
         out["free"] = {"default": _names("free", free, params), "overrides": []}
 
     mc = s["max_cycles"]
-    if not (isinstance(mc, numbers.Integral) and not isinstance(mc, bool) and mc >= 1):
-        raise _err("max_cycles", mc, "an integer >= 1")
+    if not (isinstance(mc, numbers.Integral) and not isinstance(mc, bool) and mc >= 0):
+        raise _err("max_cycles", mc, "an integer >= 0 (0: evaluate the initial design only)")
     out["max_cycles"] = int(mc)
 
     conv = s["convergence"]
