@@ -327,9 +327,19 @@ def _reached(history: pd.DataFrame, U: float) -> tuple[int | None, str]:
     return first, text
 
 
-def _by_cycle_verdict(cycle: int, paper_cycle: int) -> str:
-    """Verdict of "stable through U by cycle N": exact cycle, another cycle > 0, or cycle 0."""
-    return "reproduced" if cycle == paper_cycle else "qualitatively" if cycle > 0 else "not"
+def _by_cycle_check(cycle: int | None, paper_cycle: int, text: str, evidence: str) -> ClaimCheck:
+    """"Stable through U by cycle N": reproduced at the exact cycle, qualitatively at another
+    cycle > 0, not at cycle 0 or never (``cycle`` None); the discrepancy counts the cycles
+    between (one cycle the tolerance), never reaching it is absent."""
+    verdict = "not" if cycle is None else "reproduced" if cycle == paper_cycle else "qualitatively" if cycle > 0 else "not"
+    return ClaimCheck(text, verdict, evidence,
+                      discrepancy(verdict, math.inf if cycle is None else abs(cycle - paper_cycle)))
+
+
+def _speed_steps(U: float, paper_U: float) -> float:
+    """Distance between two of the run's integer speeds in steps of 1 (inf when ``U`` is not
+    finite, i.e. no objective: stable at every speed)."""
+    return abs(U - paper_U) if math.isfinite(U) else math.inf
 
 
 def _parse_crossings(text) -> list[tuple[str, str, float]]:
@@ -439,7 +449,8 @@ def fig02_isolated_airfoil_limit(data, context) -> ClaimCheck:
     critical = airfoil[airfoil["U_flutter [-]"] < airfoil["U_divergence [-]"]]["U_flutter [-]"]
     both = pd.concat([elastic.rename("aircraft"), critical.rename("airfoil")], axis=1, join="inner")
     if both.empty:
-        return ClaimCheck("no flutter-critical a_e in common", "not", "no common finite flutter speeds")
+        return ClaimCheck("no flutter-critical a_e in common", "not", "no common finite flutter speeds",
+                          discrepancy("not", math.inf))
     rel = (both["aircraft"] - both["airfoil"]).abs() / both["airfoil"]
     worst = rel.idxmax()
     div = boundaries[boundaries["tail_ratio [-]"] == largest].set_index("a_e [-]")["U_divergence [-]"]
@@ -452,7 +463,8 @@ def fig02_isolated_airfoil_limit(data, context) -> ClaimCheck:
              f"divergence {100 * (ratio.min() - 1):.1f} .. {100 * (ratio.max() - 1):.1f} % above the airfoil's")
     verdict = ("reproduced" if bool(close.all()) and not has_bff else
                "qualitatively" if close.mean() >= 0.5 else "not")
-    return ClaimCheck(value, verdict, "first elastic flutter onset per a_e at the largest tail vs the open-loop airfoil")
+    return ClaimCheck(value, verdict, "first elastic flutter onset per a_e at the largest tail vs the open-loop airfoil",
+                      discrepancy(verdict, float(rel.max()) / 0.02))
 
 
 @_claim("fig02_aft_lowers_divergence", "fig02", "fig02_boundaries.csv")
@@ -496,8 +508,10 @@ def _peak_check(cost, target=(-0.4, 6.0)) -> ClaimCheck:
     value = f"peak J = {J:.2f} at (a_e, U_des) = ({a:.2f}, {U:.2f}); {J / median:.1f} x the map's median"
     close = abs(a - target[0]) <= 0.1 and abs(U - target[1]) <= 0.3
     verdict = ("reproduced" if close and J >= 3 * median else "qualitatively" if J >= 2 * median else "not")
+    ratio = max(abs(a - target[0]) / 0.1, abs(U - target[1]) / 0.3, 3 * median / J if J > 0 else math.inf)
     return ClaimCheck(value, verdict, "largest J for a_e in [-0.6, -0.2], U_des in [5, 6.8]; reproduced if "
-                      "within 0.1 in a_e and 0.3 in U_des of (-0.4, 6.0) and at least 3 x the median")
+                      "within 0.1 in a_e and 0.3 in U_des of (-0.4, 6.0) and at least 3 x the median",
+                      discrepancy(verdict, ratio))
 
 
 @_claim("fig03_peak_elastic", "fig03", "fig03_cost.csv")
@@ -531,7 +545,9 @@ def fig03_ridge_7_8(data, context) -> ClaimCheck:
              f"over a_e -0.45 .. 0 ({show})")
     in_band = finite.size == values.size and bool(np.all((finite >= 7.0 - 1e-9) & (finite <= 8.0 + 1e-9)))
     verdict = "reproduced" if in_band and prominent else "qualitatively" if finite.size else "not"
-    return ClaimCheck(value, verdict, "first local maximum of J along U_des in [6.5, 9.5] per a_e; band [7, 8]")
+    outside = float(np.max(np.abs(finite - 7.5) - 0.5, initial=0.0)) if finite.size == values.size else math.inf
+    return ClaimCheck(value, verdict, "first local maximum of J along U_des in [6.5, 9.5] per a_e; band [7, 8]",
+                      discrepancy(verdict, 1 + outside / 0.5))
 
 
 @_claim("fig05_peak_elastic", "fig05", "fig05_cost.csv")
@@ -568,8 +584,9 @@ def fig05_low_cost_near_midchord(data, context) -> ClaimCheck:
     a = _nearest_value(p.columns, 0.0)
     J = float(p.loc[U, a])
     median = float(np.nanmedian(p.to_numpy()))
-    return ClaimCheck(f"J({a:g}, {U:.2f}) = {J:.3f}; map median {median:.3f}",
-                      "reproduced" if J < median else "not", "J at the grid point nearest (0, 6) vs the median")
+    verdict = "reproduced" if J < median else "not"
+    return ClaimCheck(f"J({a:g}, {U:.2f}) = {J:.3f}; map median {median:.3f}", verdict,
+                      "J at the grid point nearest (0, 6) vs the median", discrepancy(verdict, J / median))
 
 
 @_claim("fig05_udes55_low", "fig05", "fig05_cost.csv")
@@ -584,7 +601,8 @@ def fig05_udes55_low(data, context) -> ClaimCheck:
     worst = float(row.max())
     verdict = "reproduced" if worst < median else "qualitatively" if worst < q75 else "not"
     return ClaimCheck(f"max J at U_des = {U:.2f}: {worst:.3f} (a_e = {row.idxmax():g}); map median {median:.3f}, "
-                      f"75th percentile {q75:.3f}", verdict, "largest J over a_e at U_des = 5.5 vs the whole map")
+                      f"75th percentile {q75:.3f}", verdict, "largest J over a_e at U_des = 5.5 vs the whole map",
+                      discrepancy(verdict, worst / median))
 
 
 # --------------------------------------------------------------------------------------------
@@ -610,7 +628,9 @@ def fig04_zeros_cluster_flutter(data, context) -> ClaimCheck:
              + ", ".join(f"{c} {distances[c]:.3f}" for c in channels))
     worst = max(distances.values()) if distances else math.inf
     verdict = ("reproduced" if len(channels) == 3 and worst < 0.1 else "qualitatively" if worst < 0.2 else "not")
-    return ClaimCheck(value, verdict, "distance from the elastic flutter pole to each channel's nearest zero")
+    ratio = worst / 0.1 if len(channels) == 3 else math.inf
+    return ClaimCheck(value, verdict, "distance from the elastic flutter pole to each channel's nearest zero",
+                      discrepancy(verdict, ratio))
 
 
 @_claim("fig04_zeros_near_body_freedom", "fig04", "fig04_poles_zeros.csv")
@@ -637,7 +657,8 @@ def fig04_zeros_near_body_freedom(data, context) -> ClaimCheck:
         f"{c} {100 * r:.0f} % at U = {u:g}" for c, (r, u) in best.items())
     near = [c for c, (r, _) in best.items() if r < 0.2]
     verdict = "reproduced" if len(near) == 2 else "qualitatively" if near else "not"
-    return ClaimCheck(value, verdict, "over speeds where the body-freedom pole has positive real part")
+    return ClaimCheck(value, verdict, "over speeds where the body-freedom pole has positive real part",
+                      discrepancy(verdict, max(r for r, _ in best.values()) / 0.2))
 
 
 # --------------------------------------------------------------------------------------------
@@ -679,8 +700,10 @@ def fig06_envelope_extended(data, context) -> ClaimCheck:
              + f" ({ext.size} of {grid.size} points); largest gain {gain.iloc[best]:.2f} at a_e = "
              f"{m['a_e [-]'].iloc[best]:g} ({_f(m['stable_up_to [-]_ol'].iloc[best])} -> "
              f"{_f(m['stable_up_to [-]_cl'].iloc[best])})")
-    verdict = "reproduced" if max(n for _, _, n in runs) >= 5 else "qualitatively"
-    return ClaimCheck(value, verdict, "closed-loop minus open-loop stable_up_to > 0.05")
+    longest = max(n for _, _, n in runs)
+    verdict = "reproduced" if longest >= 5 else "qualitatively"
+    return ClaimCheck(value, verdict, "closed-loop minus open-loop stable_up_to > 0.05",
+                      discrepancy(verdict, 5 / longest))
 
 
 def _divergence_near_midchord(data, udes: str):
@@ -764,7 +787,8 @@ def fig06_forward_little_benefit(data, context) -> ClaimCheck:
              f"{gain[most].max():+.2f}; {low} of {int(forward.sum())} forward positions unstable at low speed "
              "with the law")
     verdict = ("reproduced" if gain[forward].max() < 0.1 else "qualitatively" if gain[most].max() < 0.1 else "not")
-    return ClaimCheck(value, verdict, "closed-loop minus open-loop stable_up_to")
+    return ClaimCheck(value, verdict, "closed-loop minus open-loop stable_up_to",
+                      discrepancy(verdict, float(gain[forward].max()) / 0.1))
 
 
 # --------------------------------------------------------------------------------------------
@@ -826,8 +850,9 @@ def fig07_initial_objective(data, context) -> ClaimCheck:
     """From (-0.4, 6.0) the first objective speed is 7. Reproduced if cycle 0's objective is 7."""
     h = _history(data, AIRFOIL_HISTORY)
     U0 = float(h["objective_U [-]"].iloc[0])
-    return ClaimCheck(f"first objective U = {_f(U0, 0)}", "reproduced" if U0 == 7 else "not",
-                      "objective_U [-] of cycle 0")
+    verdict = "reproduced" if U0 == 7 else "not"
+    return ClaimCheck(f"first objective U = {_f(U0, 0)}", verdict, "objective_U [-] of cycle 0",
+                      discrepancy(verdict, _speed_steps(U0, 7.0)))
 
 
 @_claim("fig07_first_step", "fig07", AIRFOIL_HISTORY)
@@ -857,8 +882,10 @@ def fig07_second_flutter_mode(data, context) -> ClaimCheck:
               if obj[i] <= 7 < obj[i - 1] and (i + 1 >= len(h) or h[a].iloc[i + 1] < h[a].iloc[i])]
     if not events:
         return ClaimCheck("stability at 7 never lost after being reached", "not", "objective_U falling back to 7")
+    verdict = "reproduced" if events[0] == 5 else "qualitatively"
     return ClaimCheck(f"stability at 7 lost at cycle {events[0]}" + (f" (also {events[1:]})" if len(events) > 1 else ""),
-                      "reproduced" if events[0] == 5 else "qualitatively", "objective_U falling back to 7, then a_e decreasing")
+                      verdict, "objective_U falling back to 7, then a_e decreasing",
+                      discrepancy(verdict, abs(events[0] - 5)))
 
 
 @_claim("fig07_stable_7_8_by_cycle_7", "fig07", AIRFOIL_HISTORY)
@@ -867,7 +894,7 @@ def fig07_stable_7_8_by_cycle_7(data, context) -> ClaimCheck:
     with an objective above 8 is 7; qualitatively if the run reached it at another cycle; not
     if never, or if the initial design already was (then the run had nothing to do)."""
     c, text = _reached(_history(data, AIRFOIL_HISTORY), 8)
-    return ClaimCheck(text, "not" if c is None else _by_cycle_verdict(c, 7), "first cycle with objective_U > 8")
+    return _by_cycle_check(c, 7, text, "first cycle with objective_U > 8")
 
 
 @_claim("fig07_9_unreachable", "fig07", AIRFOIL_HISTORY)
@@ -886,7 +913,8 @@ def fig07_stopped_cycle_11(data, context) -> ClaimCheck:
     max_cycles setting may decide this; see the explanation)."""
     h = _history(data, AIRFOIL_HISTORY)
     last = int(h["cycle"].iloc[-1])
-    return ClaimCheck(f"last cycle {last}", "reproduced" if last == 11 else "qualitatively", "largest cycle number")
+    verdict = "reproduced" if last == 11 else "qualitatively"
+    return ClaimCheck(f"last cycle {last}", verdict, "largest cycle number", discrepancy(verdict, abs(last - 11)))
 
 
 @_claim("fig07_final_a_e", "fig07", AIRFOIL_HISTORY)
@@ -896,7 +924,7 @@ def fig07_final_a_e(data, context) -> ClaimCheck:
     h = _history(data, AIRFOIL_HISTORY)
     a = float(h[_column(h, "a_e")].iloc[-1])
     verdict = "reproduced" if abs(a + 0.189) <= 0.02 else "qualitatively" if a > -0.4 else "not"
-    return ClaimCheck(f"final a_e = {a:.3f}", verdict, "a_e of the last row")
+    return ClaimCheck(f"final a_e = {a:.3f}", verdict, "a_e of the last row", discrepancy(verdict, abs(a + 0.189) / 0.02))
 
 
 @_claim("fig07_final_udes", "fig07", AIRFOIL_HISTORY)
@@ -907,7 +935,8 @@ def fig07_final_udes(data, context) -> ClaimCheck:
     u = _column(h, "U_des")
     d = float(h[u].iloc[-1] - h[u].iloc[0])
     verdict = "reproduced" if abs(d) <= 0.1 else "qualitatively" if abs(d) <= 0.5 else "not"
-    return ClaimCheck(f"final U_des = {h[u].iloc[-1]:.3f} (initial {h[u].iloc[0]:.3f})", verdict, "U_des first and last rows")
+    return ClaimCheck(f"final U_des = {h[u].iloc[-1]:.3f} (initial {h[u].iloc[0]:.3f})", verdict,
+                      "U_des first and last rows", discrepancy(verdict, abs(d) / 0.1))
 
 
 @_claim("fig09_final_two_flutter_modes", "fig09", AIRFOIL_HISTORY)
@@ -940,9 +969,9 @@ def fig10_initial_objective(data, context) -> ClaimCheck:
     h = _history(data, AIRCRAFT_HISTORY)
     U0 = float(h["objective_U [-]"].iloc[0])
     F5 = float(h[_speed_column(h, "F_s", 5.0)].iloc[0])
-    return ClaimCheck(f"first objective U = {_f(U0, 0)}; F_s(5) = {F5:.3f}",
-                      "reproduced" if U0 == 4 and F5 > 0 else "qualitatively" if U0 <= 5 else "not",
-                      "cycle 0")
+    verdict = "reproduced" if U0 == 4 and F5 > 0 else "qualitatively" if U0 <= 5 else "not"
+    return ClaimCheck(f"first objective U = {_f(U0, 0)}; F_s(5) = {F5:.3f}", verdict, "cycle 0",
+                      discrepancy(verdict, _speed_steps(U0, 4.0)))
 
 
 @_claim("fig10_stable_6_by_cycle_12", "fig10", AIRCRAFT_HISTORY)
@@ -951,14 +980,14 @@ def fig10_stable_6_by_cycle_12(data, context) -> ClaimCheck:
     12; qualitatively if the run reached it at another cycle; not if never or already at
     cycle 0."""
     c, text = _reached(_history(data, AIRCRAFT_HISTORY), 6)
-    return ClaimCheck(text, "not" if c is None else _by_cycle_verdict(c, 12), "first cycle with objective_U > 6")
+    return _by_cycle_check(c, 12, text, "first cycle with objective_U > 6")
 
 
 @_claim("fig10_stable_7_by_cycle_16", "fig10", AIRCRAFT_HISTORY)
 def fig10_stable_7_by_cycle_16(data, context) -> ClaimCheck:
     """Stable up to 7 by cycle 16. As above with 7 and 16."""
     c, text = _reached(_history(data, AIRCRAFT_HISTORY), 7)
-    return ClaimCheck(text, "not" if c is None else _by_cycle_verdict(c, 16), "first cycle with objective_U > 7")
+    return _by_cycle_check(c, 16, text, "first cycle with objective_U > 7")
 
 
 @_claim("fig10_stopped_cycle_19", "fig10", AIRCRAFT_HISTORY)
@@ -966,7 +995,8 @@ def fig10_stopped_cycle_19(data, context) -> ClaimCheck:
     """No further progress; stopped at cycle 19. Reproduced if the last cycle is 19."""
     h = _history(data, AIRCRAFT_HISTORY)
     last = int(h["cycle"].iloc[-1])
-    return ClaimCheck(f"last cycle {last}", "reproduced" if last == 19 else "qualitatively", "largest cycle number")
+    verdict = "reproduced" if last == 19 else "qualitatively"
+    return ClaimCheck(f"last cycle {last}", verdict, "largest cycle number", discrepancy(verdict, abs(last - 19)))
 
 
 @_claim("fig11_q_theta_more_effective", "fig11", AIRCRAFT_HISTORY)
@@ -999,7 +1029,8 @@ def fig12_modified_structure(data, context) -> ClaimCheck:
     a0 = float(h[_column(h, "a_e")].iloc[0])
     verdict = ("reproduced" if abs(x - 4.5) <= 0.1 and abs(a + 0.5) <= 0.03 else
                "qualitatively" if x < x0 and a < a0 else "not")
-    return ClaimCheck(f"final x_bar = {x:.3f}, a_e = {a:.3f}", verdict, "last row")
+    return ClaimCheck(f"final x_bar = {x:.3f}, a_e = {a:.3f}", verdict, "last row",
+                      discrepancy(verdict, max(abs(x - 4.5) / 0.1, abs(a + 0.5) / 0.03)))
 
 
 def _first_oscillatory_onset(poles: pd.DataFrame, omega_h: float) -> float:
@@ -1068,7 +1099,8 @@ def fig13_final_flutter_7_04(data, context) -> ClaimCheck:
         return ClaimCheck("no lasting flutter onset in range", "not", "crossings of the last row")
     U = min(lasting)
     verdict = "reproduced" if abs(U - 7.04) <= 0.1 else "qualitatively" if abs(U - 7.04) <= 0.5 else "not"
-    return ClaimCheck(f"final flutter onset U = {U:.2f}", verdict, "crossings of the last row")
+    return ClaimCheck(f"final flutter onset U = {U:.2f}", verdict, "crossings of the last row",
+                      discrepancy(verdict, abs(U - 7.04) / 0.1))
 
 
 @_claim("fig13_hump_near_5", "fig13", AIRCRAFT_HISTORY)

@@ -1,0 +1,119 @@
+"""The claims as a score (aeroservo.claims.score_claims, claims_at, discrepancy) on the references."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from aeroservo import claims
+from aeroservo.products import FINAL_DESIGN_TABLES, HISTORY_TABLES
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE = ROOT / "results" / "reference" / "data"
+CONTEXT = {"omega_h": 50.0}
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return {name: pd.read_csv(REFERENCE / name, float_precision="round_trip") for name in claims.source_files()}
+
+
+@pytest.fixture(scope="module")
+def scores(reference):
+    return claims.score_claims(reference, CONTEXT)
+
+
+def test_score_gives_the_verdicts_and_values_of_evaluate_claims(reference, scores):
+    table = pd.read_csv(ROOT / "paper" / "claims.csv", dtype=str, keep_default_na=False)
+    evaluated = claims.evaluate_claims(table, reference, CONTEXT).set_index("id")
+    got = scores.set_index("id").reindex(evaluated.index)
+    assert set(scores["id"]) == set(evaluated.index)
+    pd.testing.assert_series_equal(got["verdict"], evaluated["verdict"])
+    pd.testing.assert_series_equal(got["project_value"], evaluated["project_value"])
+    assert list(scores.columns) == list(claims.SCORE_COLUMNS)
+
+
+def test_discrepancy_is_zero_exactly_when_reproduced(scores):
+    d = scores["discrepancy [-]"]
+    assert ((d == 0) == (scores["verdict"] == "reproduced")).all()
+    assert (d[scores["verdict"] != "reproduced"] >= 1).all() and (d <= claims.ABSENT).all()
+
+
+def test_missing_table_is_pending_with_nan(reference):
+    data = {k: v for k, v in reference.items() if k != HISTORY_TABLES["airfoil"]}
+    s = claims.score_claims(data, CONTEXT, ["fig07_final_a_e", "fig03_peak_elastic"]).set_index("id")
+    assert s.loc["fig07_final_a_e", "verdict"] == "pending"
+    assert math.isnan(s.loc["fig07_final_a_e", "discrepancy [-]"])
+    assert s.loc["fig03_peak_elastic", "discrepancy [-]"] == 0
+
+
+def _with_last(history: pd.DataFrame, column: str, value: float) -> pd.DataFrame:
+    out = history.copy()
+    out.loc[out["cycle"].idxmax(), column] = value
+    return out
+
+
+@pytest.mark.parametrize("claim_id, column, paper, tolerance", [
+    ("fig07_final_a_e", "a_e", -0.189, 0.02),
+    ("fig07_final_udes", "U_des", 6.0, 0.1),
+])
+def test_discrepancy_grows_with_a_synthetic_shift(reference, claim_id, column, paper, tolerance):
+    name = HISTORY_TABLES["airfoil"]
+    values = []
+    for shift in (0.5, 1.5, 3.0, 10.0):
+        data = {name: _with_last(reference[name], column, paper + shift * tolerance)}
+        if column == "U_des":  # the claim is about the change from the initial value (6.0)
+            data[name].loc[data[name]["cycle"].idxmin(), column] = paper
+        result = claims.check_claim(claim_id, data, CONTEXT)
+        values.append(result.discrepancy)
+    assert values[0] == 0
+    assert 1 <= values[1] < values[2] < values[3] < claims.ABSENT
+
+
+def test_cycle_claim_discrepancy_counts_cycles(reference):
+    name = HISTORY_TABLES["airfoil"]
+    h = reference[name]
+
+    def first_above_8_at(cycle):
+        frame = h.copy()
+        frame["objective_U [-]"] = [7.0 if c < cycle else 9.0 for c in frame["cycle"]]
+        return claims.check_claim("fig07_stable_7_8_by_cycle_7", {name: frame}, CONTEXT).discrepancy
+
+    assert first_above_8_at(7) == 0
+    assert 1 <= first_above_8_at(8) < first_above_8_at(10) < claims.ABSENT
+    assert first_above_8_at(6) == first_above_8_at(8)
+
+
+def test_discrepancy_rules():
+    assert claims.discrepancy("reproduced", 5.0) == 0
+    assert math.isnan(claims.discrepancy("pending"))
+    assert claims.discrepancy("qualitatively") == claims.QUALITATIVE_MISS
+    assert claims.discrepancy("not") == claims.ABSENT == claims.discrepancy("not", math.inf)
+    assert claims.discrepancy("not", 0.5) == 1.0  # a miss inside the tolerance is at the edge
+    with pytest.raises(ValueError, match="discrepancy"):
+        claims.ClaimCheck("x", "not", "e", 0.0)
+    with pytest.raises(ValueError, match="discrepancy"):
+        claims.ClaimCheck("x", "reproduced", "e", 1.0)
+
+
+def test_screen_claims_need_no_tailoring_cycles(reference):
+    screen, full = claims.claims_at("screen"), claims.claims_at("full")
+    assert set(screen) < set(full) and full == tuple(claims.CLAIMS)
+    assert {"fig07_initial_objective", "fig10_initial_objective", "fig13_initial_divergence_4_5"} <= set(screen)
+    assert "fig07_final_a_e" not in screen and "fig12_zeros_separated" not in screen
+    for claim_id in screen:
+        assert not set(claims.CLAIMS[claim_id].sources) & set(FINAL_DESIGN_TABLES)
+    with pytest.raises(ValueError, match="fidelity"):
+        claims.claims_at("medium")
+
+
+def test_initial_cycle_claims_read_cycle_zero_only(reference):
+    """A declared initial-cycle check gives the same result on cycle 0 alone."""
+    truncated = {name: frame[frame["cycle"] == 0] if name in HISTORY_TABLES.values() else frame
+                 for name, frame in reference.items()}
+    declared = [c.id for c in claims.CLAIMS.values() if c.initial_cycle_only]
+    assert declared
+    for claim_id in declared:
+        assert claims.check_claim(claim_id, truncated, CONTEXT) == claims.check_claim(claim_id, reference, CONTEXT)
