@@ -7,11 +7,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import numpy as np
+
 from .models import Aircraft, Airfoil
 from .theodorsen import JONES_WAGNER
 
 __all__ = ["WAGNER_APPROXIMATIONS", "assumption_values", "airfoil_from_config", "aircraft_from_config",
-           "control_settings", "tailoring_settings", "final_design"]
+           "control_settings", "tailoring_settings", "final_design", "grid_values"]
 
 #: Named exponential Wagner approximations selectable by the ``wagner_approximation`` assumption.
 WAGNER_APPROXIMATIONS = {"jones": JONES_WAGNER}
@@ -85,3 +87,9 @@ def final_design(history, parameters) -> dict:
     """The last design of a tailoring history table (one row per cycle)."""
     last = history.sort_values("cycle").iloc[-1]
     return {name: float(last[name]) for name in parameters}
+
+
+def grid_values(spec: Mapping) -> np.ndarray:
+    """``numpy.linspace`` from a config grid ``{start, stop, num}``, rounded to 12 digits so
+    grid values print exactly (e.g. -0.4, not -0.39999999999999997) [the spec's unit]."""
+    return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)

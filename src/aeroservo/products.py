@@ -26,14 +26,14 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from .cases import control_settings, final_design, model_from_config, tailoring_settings
-from .control import closed_loop_boundaries, cost_grid, pole_zero_migration
+from .cases import control_settings, final_design, grid_values, model_from_config, tailoring_settings
+from .control import closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law, pole_zero_migration
 from .stability import boundaries_table
 from .tailoring import tailor
 
-__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "grid_values", "udes_label",
+__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "COST_GRID_FIGURES", "udes_label",
            "open_loop_tables", "cost_grid_table", "open_loop_summary", "closed_loop_tables",
-           "tailoring_history", "pole_zero_table", "tables_at", "claim_tables"]
+           "tailoring_history", "pole_zero_table", "root_locus_table", "tables_at", "claim_tables"]
 
 FIDELITIES = ("screen", "full")
 #: Tailoring histories by run (``tailoring.<run>`` in the config).
@@ -42,12 +42,6 @@ HISTORY_TABLES = {"airfoil": "fig07_airfoil_history.csv", "aircraft": "fig10_air
 FINAL_DESIGN_TABLES = ("fig08_poles_zeros.csv", "fig12_poles_zeros.csv")
 #: Which model each cost grid is of (``cost_grid.<model>``), by figure.
 COST_GRID_FIGURES = {"fig03": "aircraft", "fig05": "airfoil"}
-
-
-def grid_values(spec) -> np.ndarray:
-    """``numpy.linspace`` from a config grid ``{start, stop, num}``, rounded to 12 digits so
-    grid values print exactly (e.g. -0.4, not -0.39999999999999997) [same unit as the spec]."""
-    return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)
 
 
 def udes_label(U_des: float) -> str:
@@ -202,6 +196,40 @@ def pole_zero_table(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircr
         frame.insert(0, "structure", label)
         frames.append(frame)
     return pd.concat(frames, ignore_index=True)
+
+
+def root_locus_table(run: Mapping, U: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
+                     history: pd.DataFrame, aircraft: Mapping | None = None):
+    """Closed-loop velocity root loci of a tailoring run's initial and final designs (Figs. 9, 13).
+
+    Parameters
+    ----------
+    run : mapping
+        A ``tailoring.<run>`` entry (``design0``, ``tail_ratio``).
+    U : mapping
+        Airspeed grid spec [-].
+    history : DataFrame
+        The run's history (its last row is the final design).
+
+    Returns
+    -------
+    frame : DataFrame
+        :func:`aeroservo.control.closed_loop_root_locus` with ``design`` first, for each
+        design whose law is usable.
+    laws : dict of str to LQRDesign
+        The law of each design (``"initial"``, ``"final"``), usable or not.
+    """
+    model = model_from_config(_kind(aircraft), airfoil, aircraft, assumptions, tail_ratio=run.get("tail_ratio"))
+    settings = control_settings(control, assumptions)
+    designs = {"initial": dict(run["design0"]), "final": final_design(history, list(run["design0"]))}
+    frames, laws = [], {}
+    for label, design in designs.items():
+        designed, laws[label] = design_law(model, design, settings["Q"], settings["R"], weighting=settings["weighting"])
+        if laws[label].ok:
+            frame = closed_loop_root_locus(designed, laws[label].G, grid_values(U))
+            frame.insert(0, "design", f"{label}: " + ", ".join(f"{k} = {v:.4g}" for k, v in design.items()))
+            frames.append(frame)
+    return pd.concat(frames, ignore_index=True), laws
 
 
 def _check_fidelity(fidelity: str) -> None:

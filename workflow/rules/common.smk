@@ -22,6 +22,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, tailoring_settings  # noqa: E402
 from aeroservo.tailoring import validate_settings  # noqa: E402
+from aeroservo.products import COST_GRID_FIGURES, udes_label  # noqa: E402
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 STUDY_SCHEMA = ROOT / "workflow" / "schemas" / "study.schema.yaml"
@@ -183,18 +184,13 @@ def script_inputs(*names):
 
 
 # Cost-grid figures and the model whose grid they show.
-COST_GRID_MODEL = {"fig03": "aircraft", "fig05": "airfoil"}
+COST_GRID_MODEL = COST_GRID_FIGURES
 
 
 def cost_grid_chunks(wildcards):
     """The chunk files a cost grid is gathered from (``cost_grid.<model>.chunks`` of its study)."""
     n = STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]]["chunks"]
     return [f"{wildcards.root}/chunks/{wildcards.fig}_cost_chunk{i}of{n}.csv" for i in range(1, n + 1)]
-
-
-def udes_label(U):
-    """File label of a design speed: 6 -> "6.0" (one decimal, as in fig06_udes6.0.png)."""
-    return f"{float(U):.1f}"
 
 
 def closed_loop_udes(root):

@@ -13,7 +13,7 @@ wildcard_constraints:
 rule cost_grid_chunk:
     """One chunk of shear-centre rows of a cost grid; chunks run as separate jobs."""
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
     output:
         "{root}/chunks/{fig}_cost_chunk{chunk}of{n}.csv",
     params:
@@ -36,7 +36,7 @@ rule cost_grid_chunk:
 rule cost_grid:
     """A cost grid gathered from its chunks (Figs. 3, 5), with the model's open-loop boundaries."""
     input:
-        script_inputs("stability", "cases"),
+        script_inputs("products"),
         chunks=cost_grid_chunks,
     output:
         cost="{root}/data/{fig}_cost.csv",
@@ -57,7 +57,7 @@ rule cost_grid:
 
 rule airfoil_closed_loop_boundaries:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
     output:
         crossings="{root}/data/fig06_closed_loop_udes{udes}_crossings.csv",
         boundaries="{root}/data/fig06_closed_loop_udes{udes}_boundaries.csv",
@@ -76,7 +76,7 @@ rule airfoil_closed_loop_boundaries:
 
 rule aircraft_pole_zero:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
     output:
         "{root}/data/fig04_poles_zeros.csv",
     params:
@@ -94,7 +94,7 @@ rule aircraft_pole_zero:
 
 rule airfoil_pole_zero:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig07_airfoil_history.csv",
     output:
         "{root}/data/fig08_poles_zeros.csv",

@@ -3,7 +3,7 @@
 
 rule aircraft_open_loop_boundaries:
     input:
-        script_inputs("stability", "cases"),
+        script_inputs("products"),
     output:
         crossings="{root}/data/fig02_crossings.csv",
         boundaries="{root}/data/fig02_boundaries.csv",
@@ -22,7 +22,7 @@ rule aircraft_open_loop_boundaries:
 
 rule airfoil_open_loop_boundaries:
     input:
-        script_inputs("stability", "cases"),
+        script_inputs("products"),
     output:
         crossings="{root}/data/fig06_open_loop_crossings.csv",
         boundaries="{root}/data/fig06_open_loop_boundaries.csv",

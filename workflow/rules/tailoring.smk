@@ -4,7 +4,7 @@
 
 rule airfoil_tailoring:
     input:
-        script_inputs("tailoring", "cases"),
+        script_inputs("products"),
     output:
         "{root}/data/fig07_airfoil_history.csv",
     params:
@@ -22,7 +22,7 @@ rule airfoil_tailoring:
 
 rule aircraft_tailoring:
     input:
-        script_inputs("tailoring", "cases"),
+        script_inputs("products"),
     output:
         "{root}/data/fig10_aircraft_history.csv",
     params:
@@ -41,7 +41,7 @@ rule aircraft_tailoring:
 
 rule airfoil_root_locus:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig07_airfoil_history.csv",
     output:
         "{root}/data/fig09_root_locus.csv",
@@ -61,7 +61,7 @@ rule airfoil_root_locus:
 
 rule aircraft_root_locus:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig10_aircraft_history.csv",
     output:
         "{root}/data/fig13_root_locus.csv",
@@ -82,7 +82,7 @@ rule aircraft_root_locus:
 
 rule aircraft_modified_pole_zero:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig10_aircraft_history.csv",
     output:
         "{root}/data/fig12_poles_zeros.csv",

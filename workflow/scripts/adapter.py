@@ -13,7 +13,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 
 # CSV floats: 15 significant digits round-trip every value the verify step compares.
 FLOAT_FORMAT = "%.15g"
@@ -36,12 +35,6 @@ def start(snakemake) -> logging.Logger:
     logger.info("rule %s: outputs %s", snakemake.rule, list(snakemake.output))
     logger.info("provenance: %s", write_provenance(snakemake))
     return logger
-
-
-def linspace(spec) -> np.ndarray:
-    """``numpy.linspace`` from a config grid ``{start, stop, num}``, rounded to 12 digits so
-    grid values print exactly (e.g. -0.4, not -0.39999999999999997)."""
-    return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)
 
 
 def _replace_atomically(path, write):

@@ -1,6 +1,6 @@
 """Adapter: which LQR weighting convention reproduces the paper's statements (evidence table)."""
 import adapter
-from aeroservo.cases import aircraft_from_config, airfoil_from_config
+from aeroservo.cases import aircraft_from_config, airfoil_from_config, grid_values
 from aeroservo.sweeps import weighting_study
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
@@ -8,7 +8,7 @@ p = snakemake.params  # noqa: F821
 s = p.study
 table = weighting_study(airfoil_from_config(p.airfoil, p.assumptions),
                         aircraft_from_config(p.airfoil, p.aircraft, p.assumptions, tail_ratio=s["aircraft_tail_ratio"]),
-                        s["weightings"], X0=p.control["X0"], a_e=adapter.linspace(s["a_e"]), U_des=s["U_des"],
+                        s["weightings"], X0=p.control["X0"], a_e=grid_values(s["a_e"]), U_des=s["U_des"],
                         U_max=s["U_max"], ridge_a_e=s["ridge_a_e"],
                         ridge_U=(s["ridge_U"]["start"], s["ridge_U"]["stop"], s["ridge_U"]["num"]))
 log.info("\n%s", table.to_string())

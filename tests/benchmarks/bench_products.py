@@ -1,0 +1,97 @@
+"""Benchmark: the CPU cost of one reconstruction candidate at each fidelity (aeroservo.products).
+
+One candidate = :func:`aeroservo.products.claim_tables` at a fidelity followed by
+:func:`aeroservo.claims.score_claims` on the claims that fidelity decides. The configuration is
+``workflow/config/config.yaml`` with every a_e, U and U_des grid coarsened to at most
+``--points`` points (what a search screens on). Process CPU seconds are reported, with the
+ratio to a baseline measured in the same process (one airfoil LQR design and its closed-loop
+boundaries), so that numbers from different machines compare.
+
+The goal of the reconstruction search (issue 9): screen >= 1000 candidates and run the full
+claim set on >= 32 in <= 15 min on 2 cores, i.e. roughly 1000 * screen + 32 * full <= 1800 CPU
+seconds.
+
+Run from the repository root::
+
+    PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --points 21 --repeat 3
+    PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --profile screen
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import cProfile
+import pstats
+import time
+from pathlib import Path
+
+import yaml
+
+from aeroservo import claims, products
+from aeroservo.cases import airfoil_from_config, control_settings
+from aeroservo.control import closed_loop_boundaries
+
+CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
+
+
+def coarsened(config: dict, points: int) -> dict:
+    """A copy of ``config`` whose grid specs ``{start, stop, num}`` have at most ``points`` points."""
+    out = copy.deepcopy(config)
+
+    def walk(node):
+        if isinstance(node, dict):
+            if {"start", "stop", "num"} <= set(node):
+                node["num"] = min(int(node["num"]), points)
+            for value in node.values():
+                walk(value)
+
+    walk(out)
+    return out
+
+
+def candidate(config: dict, fidelity: str):
+    tables = products.claim_tables(config, fidelity)
+    return claims.score_claims(tables, {"omega_h": config["airfoil"]["omega_h"]}, claims.claims_at(fidelity))
+
+
+def baseline(config: dict) -> None:
+    model = airfoil_from_config(config["airfoil"], config["assumptions"])
+    closed_loop_boundaries([model], [{"a_e [-]": model.a_e}], 6.0, 15.0,
+                           **control_settings(config["control"], config["assumptions"]))
+
+
+def cpu_seconds(function, *args, repeat: int = 1) -> float:
+    """Smallest process CPU time of ``repeat`` calls [s]."""
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.process_time()
+        function(*args)
+        best = min(best, time.process_time() - start)
+    return best
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--points", type=int, default=21, help="largest number of points of any grid")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--profile", choices=products.FIDELITIES, help="print a cProfile of one candidate")
+    args = parser.parse_args()
+    config = coarsened(yaml.safe_load(CONFIG.read_text()), args.points)
+    if args.profile:
+        profiler = cProfile.Profile()
+        profiler.runcall(candidate, config, args.profile)
+        pstats.Stats(profiler).sort_stats("cumulative").print_stats(30)
+        return
+    unit = cpu_seconds(baseline, config, repeat=5 * args.repeat)
+    print(f"baseline (one airfoil LQR design + closed-loop boundaries): {unit:.4f} s CPU")
+    cost = {}
+    for fidelity in products.FIDELITIES:
+        cost[fidelity] = cpu_seconds(candidate, config, fidelity, repeat=args.repeat)
+        print(f"{fidelity:>6}: {cost[fidelity]:.3f} s CPU per candidate ({cost[fidelity] / unit:.0f} x baseline; "
+              f"{len(claims.claims_at(fidelity))} claims, grids <= {args.points} points)")
+    budget = 1000 * cost["screen"] + 32 * cost["full"]
+    print(f"1000 screens + 32 full: {budget:.0f} s CPU = {budget / 2 / 60:.1f} min on 2 cores (goal <= 15 min)")
+
+
+if __name__ == "__main__":
+    main()

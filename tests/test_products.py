@@ -1,0 +1,110 @@
+"""The data tables in-process from a config (aeroservo.products) against the committed references."""
+from __future__ import annotations
+
+import copy
+import io
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from aeroservo import claims, products
+from aeroservo.verify import compare_table, report_passed, validate_tolerances
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE = ROOT / "results" / "reference"
+CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())
+TOLERANCES = validate_tolerances(pd.read_csv(REFERENCE / "tolerances.csv"))
+
+
+def _as_written(frame: pd.DataFrame) -> pd.DataFrame:
+    """The table as the pipeline writes and reads it (15 significant digits)."""
+    buffer = io.StringIO()
+    frame.to_csv(buffer, index=False, float_format="%.15g")
+    buffer.seek(0)
+    return pd.read_csv(buffer, float_precision="round_trip")
+
+
+def _reference(name: str) -> pd.DataFrame:
+    return pd.read_csv(REFERENCE / "data" / name, float_precision="round_trip")
+
+
+def _assert_matches(name: str, rebuilt: pd.DataFrame, reference: pd.DataFrame) -> None:
+    report = compare_table(name, _as_written(rebuilt), reference.reset_index(drop=True), TOLERANCES)
+    assert report_passed(report), report[report["status"] != "pass"].to_string()
+
+
+def _coarse(points: int = 11) -> dict:
+    config = copy.deepcopy(CONFIG)
+
+    def walk(node):
+        if isinstance(node, dict):
+            if {"start", "stop", "num"} <= set(node):
+                node["num"] = min(node["num"], points)
+            for value in node.values():
+                walk(value)
+
+    walk(config)
+    config["open_loop"]["aircraft"]["tail_ratio"] = [0.0, 3.0]
+    return config
+
+
+@pytest.fixture(scope="module")
+def screen():
+    return products.claim_tables(_coarse(), "screen")
+
+
+def test_screen_makes_the_screen_tables_only(screen):
+    assert tuple(sorted(screen)) == products.tables_at(_coarse(), "screen")
+    assert not set(screen) & set(products.FINAL_DESIGN_TABLES)
+    for name in products.HISTORY_TABLES.values():
+        assert list(screen[name]["cycle"]) == [0] and screen[name]["stop_reason"].iloc[0] == "max_cycles"
+    assert len(screen["fig03_cost.csv"]) == 11 * 11  # grid sizes come from the config
+
+
+def test_screen_decides_every_screen_claim(screen):
+    scores = claims.score_claims(screen, {"omega_h": CONFIG["airfoil"]["omega_h"]}, claims.claims_at("screen"))
+    assert not (scores["verdict"] == "pending").any()
+    assert scores["discrepancy [-]"].notna().all()
+
+
+def test_cost_grid_rows_match_the_reference():
+    rows = [0, 40, 80]
+    frame = products.cost_grid_table(CONFIG["cost_grid"]["airfoil"], "airfoil", CONFIG["airfoil"], None,
+                                     CONFIG["assumptions"], CONFIG["control"], rows=rows)
+    reference = _reference("fig05_cost.csv")
+    a_e = products.grid_values(CONFIG["cost_grid"]["airfoil"]["a_e"])[rows]
+    _assert_matches("fig05_cost.csv", frame, reference[np.isin(reference["a_e [-]"], a_e)])
+
+
+def test_initial_design_row_matches_the_reference_history():
+    name = products.HISTORY_TABLES["airfoil"]
+    first = products.tailoring_history(CONFIG["tailoring"]["airfoil"], CONFIG["airfoil"], CONFIG["assumptions"],
+                                       CONFIG["control"], max_cycles=0)
+    reference = _reference(name).iloc[[0]]
+    # achieved_* is measured at the next cycle, which a run of max_cycles = 0 does not have
+    numeric = [c for c in reference.columns if pd.api.types.is_float_dtype(reference[c])
+               and not c.startswith("achieved") and reference[c].notna().all()]
+    _assert_matches(name, first[numeric], reference[numeric])
+
+
+def test_open_loop_airfoil_matches_the_reference():
+    crossings, boundaries = products.open_loop_tables(CONFIG["open_loop"]["airfoil"], CONFIG["airfoil"],
+                                                      CONFIG["assumptions"])
+    _assert_matches("fig06_open_loop_crossings.csv", crossings, _reference("fig06_open_loop_crossings.csv"))
+    _assert_matches("fig06_open_loop_boundaries.csv", boundaries, _reference("fig06_open_loop_boundaries.csv"))
+
+
+def test_bad_fidelity_is_named():
+    with pytest.raises(ValueError, match="fidelity = 'medium'"):
+        products.claim_tables(CONFIG, "medium")
+
+
+@pytest.mark.slow
+def test_full_tables_reproduce_the_references():
+    tables = products.claim_tables(CONFIG, "full")
+    assert set(tables) == set(products.tables_at(CONFIG, "full")) >= set(claims.source_files())
+    for name, frame in tables.items():
+        _assert_matches(name, frame, _reference(name))
