@@ -117,3 +117,9 @@ def test_initial_cycle_claims_read_cycle_zero_only(reference):
     assert declared
     for claim_id in declared:
         assert claims.check_claim(claim_id, truncated, CONTEXT) == claims.check_claim(claim_id, reference, CONTEXT)
+
+
+def test_ridge_is_the_highest_interior_maximum():
+    U = [6.5, 7.0, 7.5, 8.0, 8.5, 9.0]
+    assert claims.ridge_speed([1, 2, 1, 5, 1, 0], U) == 8.0  # a lower bump comes first
+    assert math.isnan(claims.ridge_speed([1, 2, 3, 4, 5, 6], U))

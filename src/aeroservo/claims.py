@@ -65,6 +65,7 @@ __all__ = [
     "CLAIMS",
     "source_files",
     "claims_at",
+    "ridge_speed",
     "check_claim",
     "evaluate_claims",
     "score_claims",
@@ -390,10 +391,27 @@ def _nearest_zero(zeros: pd.DataFrame, channel: str, target: complex):
     return values[i], float(abs(values[i] - target))
 
 
-def _ridge_speed(J: np.ndarray, U: np.ndarray) -> float:
-    """Design speed of the first interior local maximum of J along U (nan if none)."""
+def ridge_speed(J, U) -> float:
+    """Design speed of a cost ridge: the highest interior local maximum of J along U.
+
+    The paper (Fig. 3) names *regions of high cost*, so among several bumps of J(U_des) the
+    ridge is the highest one, not the first.
+
+    Parameters
+    ----------
+    J : 1-D array_like
+        LQR cost along the design-speed grid [-].
+    U : 1-D array_like
+        The design speeds, increasing [-].
+
+    Returns
+    -------
+    float
+        The U of the ridge [-]; NaN when J has no interior local maximum.
+    """
+    J = np.asarray(J, dtype=float)
     inner = np.flatnonzero((J[1:-1] > J[:-2]) & (J[1:-1] > J[2:])) + 1
-    return float(U[inner[0]]) if inner.size else math.nan
+    return float(np.asarray(U, dtype=float)[inner[np.argmax(J[inner])]]) if inner.size else math.nan
 
 
 def _cost_pivot(cost: pd.DataFrame) -> pd.DataFrame:
@@ -523,7 +541,7 @@ def fig03_peak_elastic(data, context) -> ClaimCheck:
 @_claim("fig03_ridge_7_8", "fig03", "fig03_cost.csv")
 def fig03_ridge_7_8(data, context) -> ClaimCheck:
     """High cost over a_e in [-0.45, 0] at U_des between 7 and 8. For every grid a_e in that
-    range the first local maximum of J(U_des) above 6.5 is found; reproduced if all lie in
+    range the ridge of J(U_des) above 6.5 is found (:func:`ridge_speed`); reproduced if all lie in
     [7, 8] and each stands at least 1.5 x above the lowest J between 6.5 and the ridge."""
     p = _cost_pivot(data["fig03_cost.csv"])
     p = p.loc[6.5:9.5]
@@ -531,7 +549,7 @@ def fig03_ridge_7_8(data, context) -> ClaimCheck:
     speeds, prominent = {}, True
     for a in [a for a in p.columns if -0.45 - 1e-9 <= a <= 1e-9]:
         J = p[a].to_numpy(dtype=float)
-        r = _ridge_speed(J, U)
+        r = ridge_speed(J, U)
         speeds[a] = r
         if math.isnan(r):
             prominent = False
@@ -546,7 +564,7 @@ def fig03_ridge_7_8(data, context) -> ClaimCheck:
     in_band = finite.size == values.size and bool(np.all((finite >= 7.0 - 1e-9) & (finite <= 8.0 + 1e-9)))
     verdict = "reproduced" if in_band and prominent else "qualitatively" if finite.size else "not"
     outside = float(np.max(np.abs(finite - 7.5) - 0.5, initial=0.0)) if finite.size == values.size else math.inf
-    return ClaimCheck(value, verdict, "first local maximum of J along U_des in [6.5, 9.5] per a_e; band [7, 8]",
+    return ClaimCheck(value, verdict, "highest interior local maximum of J along U_des in [6.5, 9.5] per a_e; band [7, 8]",
                       discrepancy(verdict, 1 + outside / 0.5))
 
 

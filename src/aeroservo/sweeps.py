@@ -4,17 +4,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .claims import ridge_speed
 from .control import closed_loop_boundaries, cost_grid
 from .stability import stability_boundaries
 
 __all__ = ["weighting_study", "key_results", "sweep_table"]
-
-
-def _ridge_speed(J_row, U):
-    """Design speed of the highest interior local maximum of J along U (nan if none)."""
-    J_row = np.asarray(J_row)
-    inner = np.flatnonzero((J_row[1:-1] > J_row[:-2]) & (J_row[1:-1] > J_row[2:])) + 1
-    return float(U[inner[np.argmax(J_row[inner])]]) if inner.size else np.nan
 
 
 def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.0, U_max: float = 15.0,
@@ -70,7 +64,7 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
              bool(closed_div_0 < open_div_0)),
         ]
         grid = cost_grid(aircraft, list(ridge_a_e), U_ridge, X0=X0, weighting=w)
-        ridges = [_ridge_speed(grid.J[i], U_ridge) for i in range(len(ridge_a_e))]
+        ridges = [ridge_speed(grid.J[i], U_ridge) for i in range(len(ridge_a_e))]
         in_band = [7.0 <= r <= 8.0 for r in ridges]
         rows.append((w, "aircraft: cost ridge speed at a_e = " + ", ".join(f"{x:g}" for x in ridge_a_e),
                      ", ".join("none" if np.isnan(r) else f"{r:.2f}" for r in ridges),
@@ -119,10 +113,10 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
     law = dict(Q=Q, R=R, X0=X0, weighting=weighting)
     U_peak = np.linspace(5.0, 7.0, 41)
     peak = cost_grid(airfoil, [-0.4], U_peak, **law)
-    rows.append(("airfoil cost peak U_des, a_e = -0.4", _ridge_speed(peak.J[0], U_peak)))
+    rows.append(("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak)))
     U_ridge = np.linspace(6.5, 9.5, 61)
     ridge = cost_grid(aircraft, [-0.3], U_ridge, **law)
-    rows.append(("aircraft cost ridge U_des, a_e = -0.3", _ridge_speed(ridge.J[0], U_ridge)))
+    rows.append(("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge)))
     a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
     _, summary = closed_loop_boundaries([airfoil.with_(a_e=float(x)) for x in a_e],
                                         [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law)
