@@ -26,3 +26,40 @@ def test_model_from_config_builds_the_kind_asked_for_with_its_assumptions():
 def test_model_from_config_rejects_an_unknown_kind_and_a_tail_on_the_airfoil(kind, tail_ratio, needle):
     with pytest.raises(ValueError, match=needle):
         model_from_config(kind, CONFIG["airfoil"], CONFIG["aircraft"], CONFIG["assumptions"], tail_ratio=tail_ratio)
+
+
+def _with(name, **entry):
+    return {**CONFIG["assumptions"], name: {**CONFIG["assumptions"][name], **entry}}
+
+
+def test_unweighted_flap_states_zero_q_on_beta_in_the_law_and_the_runs():
+    from aeroservo.cases import control_settings, tailoring_settings
+
+    assert control_settings(CONFIG["control"], CONFIG["assumptions"])["Q"] is None  # the paper's Q = I
+    assumptions = _with("flap_states_weighted", value=False)
+    expected = {"beta": 0.0, "beta_dot": 0.0}
+    assert control_settings(CONFIG["control"], assumptions)["Q"] == expected
+    assert tailoring_settings(CONFIG["tailoring"]["airfoil"], CONFIG["control"], assumptions)["Q"] == expected
+    with_theta = {**CONFIG["control"], "Q": {"theta": 2.0}}
+    assert control_settings(with_theta, assumptions)["Q"] == {"theta": 2.0, **expected}
+
+
+def test_numeric_weighting_and_x0_reading_pass_through():
+    from aeroservo.cases import control_settings
+
+    settings = control_settings(CONFIG["control"], {**_with("lqr_weighting", value=10.0),
+                                                    "initial_rate_units": {"value": "rad_per_s"}})
+    assert settings["weighting"] == 10.0 and settings["x0_rates"] == "rad_per_s"
+
+
+@pytest.mark.parametrize("name, entry, needle", [
+    ("body_mass_ratio", {"range": {"min": 10.0, "max": 0.1, "source": "reversed on purpose"}}, r"body_mass_ratio\.range"),
+    ("x_beta", {"value": 0.2}, r"x_beta\.value = 0\.2: outside its range"),
+    ("lqr_weighting", {"value": 500.0}, r"lqr_weighting\.value"),
+])
+def test_bad_assumption_range_is_named(name, entry, needle):
+    from aeroservo.cases import check_assumption_ranges
+
+    check_assumption_ranges(CONFIG["assumptions"])  # the shipped ranges hold their values
+    with pytest.raises(ValueError, match=needle):
+        check_assumption_ranges(_with(name, **entry))

@@ -5,18 +5,18 @@ from scipy.integrate import solve_ivp
 
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
 from aeroservo.control import (channel_zeros, closed_loop_boundaries, closed_loop_root_locus, cost_grid,
-                               initial_state, lqr_design, output_weights, pole_zero_migration)
+                               initial_state, lqr_design, output_weights, pole_zero_migration, weighting_time_scale)
 
 X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}
 
 
-@pytest.mark.parametrize("weighting", ["omega_h", "seconds"])
+@pytest.mark.parametrize("weighting", ["omega_h", "seconds", 10.0])
 def test_cost_equals_simulated_quadratic_cost_in_the_weighting_units(weighting):
     af = Airfoil()
     design = lqr_design(af, 6.0, X0=X0, weighting=weighting)
     assert design.ok and design.closed_loop_abscissa < 0
     A, B, C = af.state_space(6.0)
-    scale = af.omega_h if weighting == "omega_h" else 1.0
+    scale = {"omega_h": af.omega_h, "seconds": 1.0}.get(weighting, weighting)
     # X0 is given in the weighting's units: rates per unit of its time
     S = np.array([1 / scale if n.endswith("_dot") else 1.0 for n in af.state_names])
     x0 = initial_state(af, X0) / S
@@ -30,6 +30,33 @@ def test_cost_equals_simulated_quadratic_cost_in_the_weighting_units(weighting):
 
     sol = solve_ivp(rhs, (0, 40.0), np.concatenate([x0, [0.0]]), method="LSODA", rtol=1e-10, atol=1e-12)
     assert sol.y[-1, -1] == pytest.approx(design.J, rel=1e-5)
+
+
+@pytest.mark.parametrize("model", [Airfoil(), Aircraft()], ids=["airfoil", "aircraft"])
+def test_named_weightings_are_time_scales(model):
+    """"seconds" is omega_ref = 1 rad/s and "omega_h" the model's omega_h, bit for bit."""
+    for name, omega_ref in (("seconds", 1.0), ("omega_h", model.time_scale)):
+        named = lqr_design(model, 5.0, X0=X0, weighting=name)
+        number = lqr_design(model, 5.0, X0=X0, weighting=omega_ref)
+        assert np.array_equal(named.G, number.G) and named.J == number.J
+        assert weighting_time_scale(model, name) == omega_ref
+
+
+@pytest.mark.parametrize("bad", [0.0, -5.0, float("nan"), float("inf"), True, "minutes"])
+def test_bad_weighting_is_named(bad):
+    with pytest.raises(ValueError, match="invalid weighting"):
+        lqr_design(Airfoil(), 5.0, weighting=bad)
+
+
+def test_x0_rates_in_rad_per_s_are_divided_by_omega_ref():
+    af = Airfoil()
+    literal = lqr_design(af, 6.0, X0=X0, weighting=10.0, x0_rates="rad_per_s")
+    converted = lqr_design(af, 6.0, X0={**X0, "alpha_e_dot": X0["alpha_e_dot"] / 10.0}, weighting=10.0)
+    assert literal.J == pytest.approx(converted.J, rel=1e-14)
+    assert lqr_design(af, 6.0, X0=X0, weighting="seconds", x0_rates="rad_per_s").J == \
+        lqr_design(af, 6.0, X0=X0, weighting="seconds").J  # omega_ref = 1: the same reading
+    with pytest.raises(ValueError, match="x0_rates"):
+        initial_state(af, X0, x0_rates="per_hour")
 
 
 def test_weighting_convention_changes_the_law():

@@ -42,6 +42,16 @@ def test_index_gradient_matches_finite_differences(model, design, U):
         assert r.gradient[p] == pytest.approx(fd, rel=1e-5), p
 
 
+@pytest.mark.parametrize("model, design, U", [CASES[1], CASES[4]], ids=[IDS[1], IDS[4]])
+def test_index_gradient_with_a_numeric_time_scale_matches_finite_differences(model, design, U):
+    """The weighting transform with omega_ref = 10 rad/s (neither named convention)."""
+    r = index_and_gradient(model, design, U, weighting=10.0)
+    assert r.status == "ok", r.message
+    for p in design:
+        fd = _richardson(lambda d: index_and_gradient(model, d, U, weighting=10.0).F, design, p)
+        assert r.gradient[p] == pytest.approx(fd, rel=1e-5), p
+
+
 @pytest.mark.parametrize("model, design, U", CASES, ids=IDS)
 def test_dominant_eigenvalue_derivative_matches_finite_differences(model, design, U):
     r = index_and_gradient(model, design, U)
@@ -59,7 +69,7 @@ def test_dominant_eigenvalue_derivative_matches_finite_differences(model, design
         assert abs(r.eigenvalue_gradient[p][i] - fd) <= 1e-5 * abs(fd) + 1e-7, (p, r.eigenvalue_gradient[p][i], fd)
 
 
-@pytest.mark.parametrize("weighting", ["omega_h", "seconds"])
+@pytest.mark.parametrize("weighting", ["omega_h", "seconds", 10.0])
 def test_law_is_the_control_modules_law(weighting):
     ac = Aircraft()
     design = {"a_e": -0.3, "x_bar": 4.5, "U_des": 5.5, "Q_theta": 2.0}

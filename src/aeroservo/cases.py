@@ -13,7 +13,8 @@ from .models import Aircraft, Airfoil
 from .theodorsen import JONES_WAGNER
 
 __all__ = ["WAGNER_APPROXIMATIONS", "assumption_values", "airfoil_from_config", "aircraft_from_config",
-           "control_settings", "tailoring_settings", "final_design", "grid_values"]
+           "FLAP_OUTPUTS", "check_assumption_ranges", "output_weight_overrides", "control_settings", "tailoring_settings", "final_design",
+           "grid_values"]
 
 #: Named exponential Wagner approximations selectable by the ``wagner_approximation`` assumption.
 WAGNER_APPROXIMATIONS = {"jones": JONES_WAGNER}
@@ -33,6 +34,27 @@ def assumption_values(assumptions: Mapping, target: str) -> dict:
                              + ", ".join(map(repr, WAGNER_APPROXIMATIONS)))
         out["wagner"] = WAGNER_APPROXIMATIONS[key]
     return out
+
+
+def check_assumption_ranges(assumptions: Mapping) -> None:
+    """Check the ``range`` of every numeric assumption: ``min < max`` and a numeric ``value``
+    inside it (a named value, e.g. ``lqr_weighting = "omega_h"``, is not checked).
+
+    Raises
+    ------
+    ValueError
+        Naming the assumption, its range and the offending value.
+    """
+    for name, entry in assumptions.items():
+        span = entry.get("range")
+        if span is None:
+            continue
+        lo, hi = float(span["min"]), float(span["max"])
+        if not lo < hi:
+            raise ValueError(f"invalid assumptions.{name}.range = [{lo:g}, {hi:g}]: min must be < max")
+        value = entry["value"]
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and not lo <= value <= hi:
+            raise ValueError(f"invalid assumptions.{name}.value = {value!r}: outside its range [{lo:g}, {hi:g}]")
 
 
 def airfoil_from_config(airfoil: Mapping, assumptions: Mapping, **overrides) -> Airfoil:
@@ -69,10 +91,31 @@ def model_from_config(kind: str, airfoil: Mapping, aircraft: Mapping | None, ass
     return airfoil_from_config(airfoil, assumptions, **overrides)
 
 
+#: Outputs of the flap (actuator) states, left out of Q when ``flap_states_weighted`` is false.
+FLAP_OUTPUTS = ("beta", "beta_dot")
+
+
+def output_weight_overrides(control: Mapping, assumptions: Mapping) -> dict | None:
+    """The Q entries that differ from 1, by output name (None: Q = I, the paper's choice).
+
+    ``control.Q``, with beta and beta_dot weighted 0 when the ``flap_states_weighted``
+    assumption is false (an entry absent from ``assumptions`` means weighted).
+    """
+    weights = dict(control["Q"])
+    if not assumptions.get("flap_states_weighted", {}).get("value", True):
+        weights.update({name: 0.0 for name in FLAP_OUTPUTS})
+    return weights or None
+
+
 def control_settings(control: Mapping, assumptions: Mapping) -> dict:
-    """Keyword arguments of :func:`aeroservo.control.lqr_design` from the config sections."""
-    return {"Q": dict(control["Q"]) or None, "R": float(control["R"]), "X0": dict(control["X0"]),
-            "weighting": assumptions["lqr_weighting"]["value"]}
+    """Keyword arguments of :func:`aeroservo.control.lqr_design` from the config sections.
+
+    ``weighting`` is the ``lqr_weighting`` assumption (a name or omega_ref [rad/s]);
+    ``x0_rates`` the ``initial_rate_units`` one (default ``"weighting"`` when absent).
+    """
+    return {"Q": output_weight_overrides(control, assumptions), "R": float(control["R"]), "X0": dict(control["X0"]),
+            "weighting": assumptions["lqr_weighting"]["value"],
+            "x0_rates": assumptions.get("initial_rate_units", {}).get("value", "weighting")}
 
 
 def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping) -> dict:
@@ -80,7 +123,7 @@ def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping) -> 
     return {**dict(run["settings"]), "weighting": assumptions["lqr_weighting"]["value"],
             "time_unit": assumptions["time_unit"]["value"],
             "objective_rule": assumptions["tailoring_objective_rule"]["value"],
-            "Q": dict(control["Q"]) or None, "R": float(control["R"])}
+            "Q": output_weight_overrides(control, assumptions), "R": float(control["R"])}
 
 
 def final_design(history, parameters) -> dict:

@@ -5,16 +5,22 @@ unit-free: the paper's Q = I, R = 1 weigh angles in rad and rates in rad per *ti
 and integrate over that time unit. ``weighting`` names the reading (an assumption of the
 project, see its config):
 
+a positive number ``omega_ref`` [rad/s]
+    time ``tau = omega_ref t``: rates divided by ``omega_ref`` and the cost integrated over tau;
 ``"omega_h"``
-    time ``tau = omega_h t``: rates divided by ``omega_h`` and the cost integrated over tau.
+    the same with ``omega_ref = omega_h``, the model's own time scale;
 ``"seconds"``
-    rates in rad/s (1/s for ``h/b``) and the cost integrated over seconds.
+    the same with ``omega_ref = 1 rad/s``: rates in rad/s (1/s for ``h/b``), the cost integrated
+    over seconds.
 
-The initial condition ``X0`` is read in the same units. Gains are always returned for the
+:func:`weighting_transform` is the one place these coordinates are made (paper/model.md, the
+weighting conventions). The initial condition ``X0`` is read in the same units, or with its
+rates in rad/s (``x0_rates="rad_per_s"``, :data:`X0_RATES`). Gains are always returned for the
 model's own (seconds) states, so ``A + B G`` is the closed loop whatever the weighting.
 """
 from __future__ import annotations
 
+import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -22,10 +28,14 @@ import numpy as np
 import pandas as pd
 
 from . import lqr
-from .stability import boundaries_table
+from .stability import SWEEP_POINTS, boundaries_table
 
 __all__ = [
     "WEIGHTINGS",
+    "X0_RATES",
+    "WeightingTransform",
+    "weighting_time_scale",
+    "weighting_transform",
     "LQRDesign",
     "CostGrid",
     "output_weights",
@@ -40,7 +50,10 @@ __all__ = [
     "design_law",
 ]
 
+#: Named weighting time scales; any positive number omega_ref [rad/s] is accepted as well.
 WEIGHTINGS = ("omega_h", "seconds")
+#: How the rates of X0 are read: per unit of the weighting's time tau, or in rad/s (converted).
+X0_RATES = ("weighting", "rad_per_s")
 
 
 @dataclass(frozen=True)
@@ -59,7 +72,8 @@ class LQRDesign:
         One of :data:`aeroservo.lqr.LQR_STATUSES`; only ``"ok"``/``"ok_fallback"`` give a usable law.
     U_des : float
         Design airspeed ``U/(b omega_h)`` [-].
-    weighting : str
+    weighting : str or float
+        The weighting it was designed in (a name of :data:`WEIGHTINGS` or omega_ref [rad/s]).
     residual : float
         Normalised Riccati residual [-].
     closed_loop_abscissa : float
@@ -72,7 +86,7 @@ class LQRDesign:
     J: float
     status: str
     U_des: float
-    weighting: str
+    weighting: str | float
     residual: float
     closed_loop_abscissa: float
     message: str
@@ -136,32 +150,88 @@ def output_weights(model, Q=None) -> np.ndarray:
     return np.diag(Q) if Q.ndim == 1 else Q
 
 
-def initial_state(model, X0: Mapping[str, float]) -> np.ndarray:
-    """State vector from ``{state name: value}``, all other states zero (units of the weighting)."""
+def initial_state(model, X0: Mapping[str, float], *, x0_rates: str = "weighting", weighting="omega_h") -> np.ndarray:
+    """State vector in the weighting's units from ``{state name: value}``, all other states zero.
+
+    Parameters
+    ----------
+    x0_rates : {"weighting", "rad_per_s"}
+        ``"weighting"``: X0 is given in the weighting's units already; ``"rad_per_s"``: its
+        rates are in rad/s (1/s for ``h/b``) and are divided by omega_ref.
+    weighting : see :func:`weighting_time_scale`
+    """
     names = model.coefficients().state_names
     unknown = sorted(set(X0) - set(names))
     if unknown:
         raise ValueError(f"invalid X0 keys {unknown}: states are {list(names)}")
-    return np.array([float(X0.get(n, 0.0)) for n in names])
+    if x0_rates not in X0_RATES:
+        raise ValueError(f"invalid x0_rates = {x0_rates!r}: must be one of {X0_RATES}")
+    x0 = np.array([float(X0.get(n, 0.0)) for n in names])
+    return weighting_transform(model, weighting).S * x0 if x0_rates == "rad_per_s" else x0
 
 
-def _weighting_scale(model, weighting: str):
-    """Per-state scale S (x_w = S x) and time scale w (d/dtau = d/dt / w) of the weighting."""
-    if weighting not in WEIGHTINGS:
-        raise ValueError(f"invalid weighting = {weighting!r}: must be one of {WEIGHTINGS}")
+def weighting_time_scale(model, weighting) -> float:
+    """The time scale omega_ref [rad/s] of an LQR weighting (module docstring).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+        Gives omega_h (``model.time_scale``) for ``"omega_h"``.
+    weighting : {"omega_h", "seconds"} or float
+        A name of :data:`WEIGHTINGS` or omega_ref itself [rad/s], finite and > 0.
+
+    Raises
+    ------
+    ValueError
+        For another name or a number that is not finite and positive.
+    """
+    if isinstance(weighting, str):
+        if weighting not in WEIGHTINGS:
+            raise ValueError(f"invalid weighting = {weighting!r}: must be one of {WEIGHTINGS} or omega_ref > 0 [rad/s]")
+        return 1.0 if weighting == "seconds" else float(model.time_scale)
+    if isinstance(weighting, bool) or not isinstance(weighting, numbers.Real) or not (np.isfinite(weighting) and weighting > 0):
+        raise ValueError(f"invalid weighting = {weighting!r}: must be one of {WEIGHTINGS} or a finite omega_ref > 0 [rad/s]")
+    return float(weighting)
+
+
+@dataclass(frozen=True)
+class WeightingTransform:
+    """The coordinates an LQR weighting reads the model in: ``x_w = S x``, ``tau = omega_ref t``.
+
+    Attributes
+    ----------
+    S : ndarray, shape (n,)
+        Per-state scale: ``1/omega_ref`` [s/rad] on the rate states (``*_dot``), 1 elsewhere.
+    omega_ref : float
+        Time scale [rad/s] (``d/dtau = d/dt / omega_ref``).
+    """
+
+    S: np.ndarray
+    omega_ref: float
+
+    def state_matrix(self, A: np.ndarray) -> np.ndarray:
+        """``S A S^-1 / omega_ref`` of one state matrix or a stack of them [1/tau]."""
+        return self.S[:, None] * A / self.S[None, :] / self.omega_ref
+
+    def input_matrix(self, B: np.ndarray) -> np.ndarray:
+        """``S B / omega_ref`` of an input matrix (or its derivative) [1/tau]."""
+        return self.S[:, None] * B / self.omega_ref
+
+    def gain_in_seconds(self, G_w: np.ndarray) -> np.ndarray:
+        """A gain on weighted states as a gain on the model's own states: ``G_w S``."""
+        return G_w * self.S[None, :]
+
+
+def weighting_transform(model, weighting) -> WeightingTransform:
+    """:class:`WeightingTransform` of ``model``'s states under ``weighting``
+    (:func:`weighting_time_scale`)."""
+    w = weighting_time_scale(model, weighting)
     names = model.coefficients().state_names
-    if weighting == "seconds":
-        return np.ones(len(names)), 1.0
-    w = model.time_scale
-    return np.array([1.0 / w if n.endswith("_dot") else 1.0 for n in names]), w
+    return WeightingTransform(np.array([1.0 / w if n.endswith("_dot") else 1.0 for n in names]), w)
 
 
-def _weighted(S, w, *mats):
-    """A (or a stack of A) in the weighting's coordinates: S A S^-1 / w."""
-    return [S[:, None] * M / S[None, :] / w for M in mats]
-
-
-def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weighting: str = "omega_h") -> LQRDesign:
+def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weighting: str | float = "omega_h",
+               x0_rates: str = "weighting") -> LQRDesign:
     """Steady-state LQR law at design airspeed ``U_des`` (Eqs. 7-10).
 
     Parameters
@@ -174,8 +244,10 @@ def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weightin
         Control weight [-], > 0.
     X0 : mapping of state name to value, optional
         Initial state for ``J = X0ᵀ P X0``; J is NaN when omitted.
-    weighting : {"omega_h", "seconds"}
-        Units in which Q, R and X0 are read (module docstring).
+    weighting : {"omega_h", "seconds"} or float
+        Units in which Q, R and X0 are read: a name or omega_ref [rad/s] (module docstring).
+    x0_rates : {"weighting", "rad_per_s"}
+        How the rates of X0 are read (:func:`initial_state`).
 
     Returns
     -------
@@ -183,19 +255,16 @@ def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weightin
         Never raises for numerical trouble: a failed synthesis has NaN G/P/J and a status.
     """
     cs = model.coefficients()
-    S, w = _weighting_scale(model, weighting)
-    A = cs.A(float(U_des))
-    (Aw,) = _weighted(S, w, A)
-    Bw = S[:, None] * cs.B / w
-    res = lqr.lqr_solve(Aw, Bw, cs.C, output_weights(model, Q), R)
-    G = res.G * S[None, :]
-    J = res.cost(initial_state(model, X0)) if X0 is not None else float("nan")
-    abscissa = res.closed_loop_abscissa * w
+    t = weighting_transform(model, weighting)
+    res = lqr.lqr_solve(t.state_matrix(cs.A(float(U_des))), t.input_matrix(cs.B), cs.C, output_weights(model, Q), R)
+    G = t.gain_in_seconds(res.G)
+    J = res.cost(initial_state(model, X0, x0_rates=x0_rates, weighting=weighting)) if X0 is not None else float("nan")
+    abscissa = res.closed_loop_abscissa * t.omega_ref
     return LQRDesign(G, res.P, J, res.status, float(U_des), weighting, res.residual, abscissa, res.message)
 
 
-def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str = "omega_h",
-              workers: int = 1) -> CostGrid:
+def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str | float = "omega_h",
+              workers: int = 1, x0_rates: str = "weighting") -> CostGrid:
     """LQR cost J over shear-centre positions and design airspeeds (Figs. 3 and 5).
 
     Builds ``A(U)`` from the exact polynomial coefficients of each structure and solves
@@ -208,6 +277,7 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str =
     a_e, U_des : 1-D array_like
         Shear-centre positions [-] and design airspeeds [-].
     X0 : mapping of state name to value
+        Read as ``x0_rates`` says (:func:`initial_state`).
     workers : int
         Processes over the a_e axis (results identical to ``workers=1``).
     """
@@ -217,11 +287,12 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str =
         raise ValueError("a_e and U_des must be non-empty 1-D arrays")
     A0, A1, A2, B, C = weighted_coefficients(model, a_e, weighting)
     J, status = lqr.cost_grid_from_coefficients(A0, A1, A2, B, C, output_weights(model, Q), R,
-                                                U_des, initial_state(model, X0), workers=workers)
+                                                U_des, initial_state(model, X0, x0_rates=x0_rates, weighting=weighting),
+                                                workers=workers)
     return CostGrid(a_e, U_des, J, status)
 
 
-def weighted_coefficients(model, a_e, weighting: str = "omega_h"):
+def weighted_coefficients(model, a_e, weighting: str | float = "omega_h"):
     """Stacks of ``A0, A1, A2, B`` over shear-centre positions, in the weighting's coordinates.
 
     Returns
@@ -231,10 +302,10 @@ def weighted_coefficients(model, a_e, weighting: str = "omega_h"):
     C : ndarray, shape (ny, n)
         The grids' raw material: ``A_w(U) = A0 + U A1 + U**2 A2`` for ``model.with_(a_e=a_e[i])``.
     """
-    S, w = _weighting_scale(model, weighting)
+    t = weighting_transform(model, weighting)
     coeffs = [model.with_(a_e=float(x)).coefficients() for x in np.asarray(a_e, dtype=float)]
-    A0, A1, A2 = _weighted(S, w, *(np.stack([getattr(c, k) for c in coeffs]) for k in ("A0", "A1", "A2")))
-    B = np.stack([S[:, None] * c.B / w for c in coeffs])
+    A0, A1, A2 = (t.state_matrix(np.stack([getattr(c, k) for c in coeffs])) for k in ("A0", "A1", "A2"))
+    B = np.stack([t.input_matrix(c.B) for c in coeffs])
     return A0, A1, A2, B, coeffs[0].C
 
 
@@ -283,17 +354,18 @@ def pole_zero_migration(model, U_values, outputs) -> pd.DataFrame:
 
 
 def closed_loop_boundaries(models, labels, U_des: float, U_max: float, Q=None, R: float = 1.0, *,
-                           X0=None, weighting: str = "omega_h"):
+                           X0=None, weighting: str | float = "omega_h", x0_rates: str = "weighting",
+                           sweep_points: int = SWEEP_POINTS):
     """Stability boundaries with the law designed at ``U_des`` held fixed as U varies (Fig. 6).
 
     Returns the two tables of :func:`aeroservo.stability.boundaries_table`; the summary gains
     ``U_des [-]``, ``J [-]`` and ``lqr_status`` columns. Where the synthesis failed, the
     model's boundaries are not computed: its summary row has NaN speeds and the status.
     """
-    designs = [lqr_design(m, U_des, Q, R, X0=X0, weighting=weighting) for m in models]
+    designs = [lqr_design(m, U_des, Q, R, X0=X0, weighting=weighting, x0_rates=x0_rates) for m in models]
     good = [i for i, d in enumerate(designs) if d.ok]
     crossings, summary = boundaries_table([models[i] for i in good], [labels[i] for i in good], U_max,
-                                          gains=[designs[i].G for i in good])
+                                          gains=[designs[i].G for i in good], sweep_points=sweep_points)
     summary.index = good
     full = pd.DataFrame([dict(lab) for lab in labels])
     for col in summary.columns:
@@ -323,7 +395,7 @@ def closed_loop_root_locus(model, G, U_values) -> pd.DataFrame:
                          "imag [1/s]": ev.imag.ravel()})
 
 
-def design_law(model, design: Mapping, Q=None, R: float = 1.0, *, weighting: str = "omega_h"):
+def design_law(model, design: Mapping, Q=None, R: float = 1.0, *, weighting: str | float = "omega_h"):
     """The structure and LQR law a tailoring design stands for.
 
     Parameters

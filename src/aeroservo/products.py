@@ -28,7 +28,7 @@ import pandas as pd
 
 from .cases import control_settings, final_design, grid_values, model_from_config, tailoring_settings
 from .control import closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law, pole_zero_migration
-from .stability import boundaries_table
+from .stability import SWEEP_POINTS, boundaries_table
 from .tailoring import tailor
 
 __all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "COST_GRID_FIGURES", "udes_label",
@@ -53,7 +53,8 @@ def _kind(aircraft) -> str:
     return "airfoil" if aircraft is None else "aircraft"
 
 
-def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircraft: Mapping | None = None):
+def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircraft: Mapping | None = None, *,
+                     sweep_points: int = SWEEP_POINTS):
     """Open-loop crossings and boundaries over ``grid["a_e"]`` (Figs. 2 and 6).
 
     Parameters
@@ -62,6 +63,8 @@ def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, airc
         ``a_e`` grid spec [-], ``U_max`` [-], and for the aircraft ``tail_ratio`` (list of b_t/b [-]).
     airfoil, assumptions, aircraft : mapping
         Config sections; ``aircraft`` None means the airfoil alone.
+    sweep_points : int
+        Points of the cross-checking sweep of each model (config ``stability.sweep_points``).
 
     Returns
     -------
@@ -76,7 +79,7 @@ def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, airc
     else:
         cases = [{"a_e [-]": float(x)} for x in a_e]
         models = [model_from_config("airfoil", airfoil, None, assumptions, a_e=c["a_e [-]"]) for c in cases]
-    return boundaries_table(models, cases, grid["U_max"])
+    return boundaries_table(models, cases, grid["U_max"], sweep_points=sweep_points)
 
 
 def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mapping | None, assumptions: Mapping,
@@ -103,29 +106,31 @@ def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mappi
     a_e = grid_values(grid["a_e"])
     if rows is not None:
         a_e = a_e[np.asarray(rows, dtype=int)]
-    settings = control_settings(control, assumptions)
-    return cost_grid(base, a_e, grid_values(grid["U_des"]), settings["Q"], settings["R"], X0=settings["X0"],
-                     weighting=settings["weighting"], workers=workers).frame()
+    return cost_grid(base, a_e, grid_values(grid["U_des"]), **control_settings(control, assumptions),
+                     workers=workers).frame()
 
 
 def open_loop_summary(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mapping | None,
-                      assumptions: Mapping) -> pd.DataFrame:
+                      assumptions: Mapping, *, sweep_points: int = SWEEP_POINTS) -> pd.DataFrame:
     """Open-loop boundaries of a cost grid's model over its a_e rows, up to its largest U_des
-    (drawn over Figs. 3 and 5)."""
+    (drawn over Figs. 3 and 5); ``sweep_points`` as for :func:`open_loop_tables`."""
     base = model_from_config(model, airfoil, aircraft, assumptions, tail_ratio=grid.get("tail_ratio"))
     a_e = grid_values(grid["a_e"])
     _, boundaries = boundaries_table([base.with_(a_e=float(x)) for x in a_e], [{"a_e [-]": float(x)} for x in a_e],
-                                     float(grid_values(grid["U_des"]).max()))
+                                     float(grid_values(grid["U_des"]).max()), sweep_points=sweep_points)
     return boundaries
 
 
-def closed_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping, U_des: float):
+def closed_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping, U_des: float, *,
+                       sweep_points: int = SWEEP_POINTS):
     """Airfoil closed-loop crossings and boundaries over ``grid["a_e"]``, the law designed at
-    ``U_des`` [-] held fixed (Fig. 6); as :func:`aeroservo.control.closed_loop_boundaries`."""
+    ``U_des`` [-] held fixed (Fig. 6); as :func:`aeroservo.control.closed_loop_boundaries`
+    (``sweep_points`` as for :func:`open_loop_tables`)."""
     a_e = grid_values(grid["a_e"])
     models = [model_from_config("airfoil", airfoil, None, assumptions, a_e=float(x)) for x in a_e]
     labels = [{"a_e [-]": float(x)} for x in a_e]
-    return closed_loop_boundaries(models, labels, float(U_des), grid["U_max"], **control_settings(control, assumptions))
+    return closed_loop_boundaries(models, labels, float(U_des), grid["U_max"], **control_settings(control, assumptions),
+                                  sweep_points=sweep_points)
 
 
 def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
@@ -274,17 +279,20 @@ def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFr
     _check_fidelity(fidelity)
     c = config
     sections = {"airfoil": c["airfoil"], "assumptions": c["assumptions"]}
+    sweep = {"sweep_points": c["stability"]["sweep_points"]}
     out = {}
     out["fig02_crossings.csv"], out["fig02_boundaries.csv"] = open_loop_tables(
-        c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections)
+        c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections, **sweep)
     out["fig06_open_loop_crossings.csv"], out["fig06_open_loop_boundaries.csv"] = open_loop_tables(
-        c["open_loop"]["airfoil"], **sections)
+        c["open_loop"]["airfoil"], **sections, **sweep)
     for fig, model in COST_GRID_FIGURES.items():
         grid = c["cost_grid"][model]
         out[f"{fig}_cost.csv"] = cost_grid_table(grid, model, aircraft=c["aircraft"], control=c["control"], **sections)
-        out[f"{fig}_open_loop_boundaries.csv"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections)
+        out[f"{fig}_open_loop_boundaries.csv"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections,
+                                                                   **sweep)
     for U_des in c["closed_loop"]["U_des"]:
-        crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections)
+        crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections,
+                                                   **sweep)
         out[f"fig06_closed_loop_udes{udes_label(U_des)}_crossings.csv"] = crossings
         out[f"fig06_closed_loop_udes{udes_label(U_des)}_boundaries.csv"] = boundaries
     out["fig04_poles_zeros.csv"] = pole_zero_table(c["pole_zero"]["aircraft"], aircraft=c["aircraft"], **sections)

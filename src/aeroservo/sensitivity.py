@@ -44,7 +44,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from . import lqr
-from .control import _weighting_scale, output_weights
+from .control import output_weights, weighting_transform
 from .stability import stability_index
 
 __all__ = [
@@ -294,8 +294,8 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
         the weight on output ``theta``.
     R : float
         Control weight [-], > 0 (independent of the design).
-    weighting : {"omega_h", "seconds"}
-        Units in which Q and R are read (:mod:`aeroservo.control`).
+    weighting : {"omega_h", "seconds"} or float
+        Units in which Q and R are read, a name or omega_ref [rad/s] (:mod:`aeroservo.control`).
 
     Returns
     -------
@@ -318,7 +318,7 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
     if not (np.isfinite(R) and R > 0):
         raise ValueError(f"invalid R = {R!r}: must be > 0")
     cs = _coefficients(model, d)
-    S, w = _weighting_scale(model, weighting)
+    t = weighting_transform(model, weighting)
     n = cs.A0.shape[0]
     zero = np.zeros((n, n))
     dA0, dA1, dA2, dB = {}, {}, {}, {}
@@ -336,11 +336,9 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
     Rm = np.atleast_2d(float(R))
     Rinv = np.linalg.inv(Rm)
 
-    def to_w(M):
-        return S[:, None] * M / S[None, :] / w
-
+    to_w = t.state_matrix
     Aw = to_w(cs.A(U_des))
-    Bw = S[:, None] * cs.B / w
+    Bw = t.input_matrix(cs.B)
     res = lqr.lqr_solve(Aw, Bw, cs.C, Qm, Rm)
     nanG = {p: np.full((1, n), np.nan) for p in d}
     if not res.ok:
@@ -356,7 +354,7 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
             dAw = to_w(cs.dA_dU(U_des))
         else:
             dAw = to_w(dA0[p] + U_des * dA1[p] + U_des**2 * dA2[p])
-        dBw = S[:, None] * dB[p] / w
+        dBw = t.input_matrix(dB[p])
         dQc = C.T @ dQ[p] @ C if p in dQ else 0.0
         dSw = dBw @ Rinv @ Bw.T + Bw @ Rinv @ dBw.T
         rhs = P @ dAw + dAw.T @ P + dQc - P @ dSw @ P
@@ -364,8 +362,8 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
         X = 0.5 * (X + X.T)
         dP[p] = X
         dGw = -Rinv @ (dBw.T @ P + Bw.T @ X)
-        dG[p] = dGw * S[None, :]
-    G = Gw * S[None, :]
+        dG[p] = t.gain_in_seconds(dGw)
+    G = t.gain_in_seconds(Gw)
     return LawSensitivity(d, cs, dA0, dA1, dA2, dB, G, dG, P, dP, res.status, res.message, model.time_scale)
 
 
@@ -501,7 +499,7 @@ def index_and_gradient(model, design: Mapping, U: float, *, Q=None, R: float = 1
         Base output weights (:func:`aeroservo.control.output_weights`).
     R : float
         Control weight [-].
-    weighting : {"omega_h", "seconds"}
+    weighting : {"omega_h", "seconds"} or float
         Units in which Q and R are read.
     time_unit : {"seconds", "omega_h"}
         Eigenvalues in 1/s, or divided by ``omega_h``.

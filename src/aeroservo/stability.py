@@ -28,6 +28,8 @@ __all__ = [
 
 #: Crossings are sought in (U_FLOOR * U_max, U_max]; U = 0 itself is a degenerate point.
 U_FLOOR = 1e-6
+#: Points of the unstable-count sweep that cross-checks the crossings (config ``stability.sweep_points``).
+SWEEP_POINTS = 400
 
 
 @dataclass(frozen=True)
@@ -159,7 +161,7 @@ def _count_unstable(A_stack, tol):
     return (ev.real > tol).sum(axis=-1)
 
 
-def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 400) -> StabilityBoundaries:
+def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = SWEEP_POINTS) -> StabilityBoundaries:
     """Every airspeed in ``(0, U_max]`` where an eigenvalue crosses the imaginary axis.
 
     Parameters
@@ -270,7 +272,7 @@ def stability_index(eigenvalues, rho: float = 1.0) -> float:
     return float(top + np.log(np.exp(rho * (sigma - top)).sum()) / rho)
 
 
-def boundaries_table(models, labels, U_max: float, gains=None):
+def boundaries_table(models, labels, U_max: float, gains=None, *, sweep_points: int = SWEEP_POINTS):
     """Stability boundaries of many models as two tidy tables.
 
     Parameters
@@ -282,6 +284,8 @@ def boundaries_table(models, labels, U_max: float, gains=None):
         Upper end of the airspeed range [-].
     gains : sequence of ndarray or None, optional
         Fixed feedback gain per model (closed loop); open loop if None.
+    sweep_points : int
+        Points of each model's cross-checking sweep (:func:`stability_boundaries`).
 
     Returns
     -------
@@ -299,7 +303,7 @@ def boundaries_table(models, labels, U_max: float, gains=None):
     rows, summary = [], []
     for i, (model, label) in enumerate(zip(models, labels)):
         gain = None if gains is None else gains[i]
-        sb = stability_boundaries(model, U_max, gain=gain)
+        sb = stability_boundaries(model, U_max, gain=gain, sweep_points=sweep_points)
         for c in sb.crossings:
             rows.append({**label, "U [-]": c.U, "kind": c.kind, "direction": c.direction,
                          "frequency [rad/s]": c.frequency})

@@ -72,7 +72,8 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     return pd.DataFrame(rows, columns=["weighting", "metric", "value", "paper", "agrees"])
 
 
-def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str = "omega_h",
+def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str | float = "omega_h",
+                x0_rates: str = "weighting",
                 airfoil_run=None, aircraft_run=None, a_e=None, U_des: float = 6.0,
                 U_max: float = 15.0, tail_ratio: float = 1.0) -> pd.DataFrame:
     """The results an assumption might move, for one set of models and settings.
@@ -81,7 +82,7 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
     ----------
     airfoil, aircraft : Airfoil, Aircraft
         The paper's models under the assumptions being tested (the aircraft without tail).
-    X0, Q, R, weighting
+    X0, Q, R, weighting, x0_rates
         LQR settings (see :func:`aeroservo.control.lqr_design`).
     airfoil_run, aircraft_run : (design0, settings) or None
         Tailoring runs (:func:`aeroservo.tailoring.tailor`); skipped when None.
@@ -110,7 +111,7 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
                  stability_boundaries(aircraft.with_(a_e=-0.4), U_max).first("flutter")))
     rows.append((f"aircraft (b_t/b = {tail_ratio:g}) first flutter U, a_e = -0.4",
                  stability_boundaries(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio), U_max).first("flutter")))
-    law = dict(Q=Q, R=R, X0=X0, weighting=weighting)
+    law = dict(Q=Q, R=R, X0=X0, weighting=weighting, x0_rates=x0_rates)
     U_peak = np.linspace(5.0, 7.0, 41)
     peak = cost_grid(airfoil, [-0.4], U_peak, **law)
     rows.append(("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak)))

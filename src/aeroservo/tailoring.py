@@ -379,8 +379,8 @@ def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
     if not (_finite(s["rho"]) and s["rho"] > 0):
         raise _err("rho", s["rho"], "a finite number > 0")
     out["rho"] = float(s["rho"])
-    if s["weighting"] not in WEIGHTINGS:
-        raise _err("weighting", s["weighting"], f"one of {WEIGHTINGS}")
+    if not (s["weighting"] in WEIGHTINGS or (_finite(s["weighting"]) and s["weighting"] > 0)):
+        raise _err("weighting", s["weighting"], f"one of {WEIGHTINGS} or a time scale omega_ref > 0 [rad/s]")
     out["weighting"] = s["weighting"]
     if s["time_unit"] not in sens.TIME_UNITS:
         raise _err("time_unit", s["time_unit"], f"one of {sens.TIME_UNITS}")

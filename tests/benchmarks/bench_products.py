@@ -3,7 +3,9 @@
 One candidate = :func:`aeroservo.products.claim_tables` at a fidelity followed by
 :func:`aeroservo.claims.score_claims` on the claims that fidelity decides. The configuration is
 ``workflow/config/config.yaml`` with every a_e, U and U_des grid coarsened to at most
-``--points`` points (what a search screens on). Process CPU seconds are reported, with the
+``--points`` points (what a search screens on), and optionally a coarser cross-checking sweep
+(``stability.sweep_points``) and fewer Fig. 2 tail ratios. Run it with one BLAS thread
+(``OPENBLAS_NUM_THREADS=1``), as each search worker runs. Process CPU seconds are reported, with the
 ratio to a baseline measured in the same process (one airfoil LQR design and its closed-loop
 boundaries), so that numbers from different machines compare.
 
@@ -14,6 +16,7 @@ seconds.
 Run from the repository root::
 
     PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --points 21 --repeat 3
+    PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --points 11 --sweep-points 40 --tail-ratios 0 1 3
     PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --profile screen
 """
 from __future__ import annotations
@@ -34,9 +37,14 @@ from aeroservo.control import closed_loop_boundaries
 CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
 
 
-def coarsened(config: dict, points: int) -> dict:
-    """A copy of ``config`` whose grid specs ``{start, stop, num}`` have at most ``points`` points."""
+def coarsened(config: dict, points: int, sweep_points: int | None = None, tail_ratios=None) -> dict:
+    """A copy of ``config`` whose grid specs ``{start, stop, num}`` have at most ``points`` points,
+    with ``stability.sweep_points`` and Fig. 2's tail ratios replaced when given."""
     out = copy.deepcopy(config)
+    if sweep_points is not None:
+        out["stability"]["sweep_points"] = sweep_points
+    if tail_ratios is not None:
+        out["open_loop"]["aircraft"]["tail_ratio"] = list(tail_ratios)
 
     def walk(node):
         if isinstance(node, dict):
@@ -74,9 +82,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=21, help="largest number of points of any grid")
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--sweep-points", type=int, help="stability.sweep_points (default: the config's)")
+    parser.add_argument("--tail-ratios", type=float, nargs="+", help="Fig. 2's b_t/b values (default: the config's)")
     parser.add_argument("--profile", choices=products.FIDELITIES, help="print a cProfile of one candidate")
     args = parser.parse_args()
-    config = coarsened(yaml.safe_load(CONFIG.read_text()), args.points)
+    config = coarsened(yaml.safe_load(CONFIG.read_text()), args.points, args.sweep_points, args.tail_ratios)
     if args.profile:
         profiler = cProfile.Profile()
         profiler.runcall(candidate, config, args.profile)

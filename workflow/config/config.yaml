@@ -29,6 +29,7 @@ assumptions:
     value: -0.025
     alternatives: [0.025]
     field: airfoil.x_beta
+    range: {min: -0.05, max: 0.05, source: "both printed signs of Karpel's |x_beta| = 0.025, to twice its size (issue 9's probe)"}
     source: "Karpel, NASA CR-3482 (1981), Table 1 lists x_beta = -0.025; one secondary source prints +0.025."
     confidence: medium
   stiffness_convention:
@@ -41,6 +42,7 @@ assumptions:
     value: 0.7
     alternatives: [0.3, 1.0]
     field: airfoil.actuator_damping
+    range: {min: 0.3, max: 1.0, source: "the alternatives considered: lightly damped 0.3 to critically damped 1.0 (Eq. 5 fixes only the 300 rad/s frequency)"}
     source: "Not stated; Eq. 5 only fixes the 300 rad/s frequency. Must be > 0 so that open-loop actuator poles are off the imaginary axis; it barely changes the LQR cost (notes section 3)."
     confidence: low
   time_unit:
@@ -65,6 +67,7 @@ assumptions:
     value: 1.0
     alternatives: [0.5, 2.0, 5.0]
     field: aircraft.body_mass_ratio
+    range: {min: 0.1, max: 10.0, source: "not stated; a decade either side of the natural reading 1, the wing's own mass (issue 9's probe)"}
     source: "Not stated; the paper gives only the radius of gyration 10. Equal to the wing mass is the natural reading (notes section 6)."
     confidence: low
   tail_aerodynamics:
@@ -74,9 +77,10 @@ assumptions:
     source: "Paper reuses the three-DOF loads with a scaling factor; read here as a Theodorsen section of semichord b_t with its own Wagner lag states, loads about its mid-chord at x_tail."
     confidence: medium
   lqr_weighting:
-    value: omega_h
+    value: omega_h         # or a time scale omega_ref [rad/s]: seconds = 1, omega_h = airfoil.omega_h
     alternatives: [seconds]
     field: control.weighting
+    range: {min: 1.0, max: 300.0, source: "issue 9: from 1 rad/s (seconds) to omega_beta = 300 rad/s, the section's fastest frequency; the paper states no unit for Q = I, R = 1 (paper/model.md, the weighting conventions)"}
     source: "Paper: Q = I, R = 1 without units. Read in time omega_h t (rates divided by omega_h, cost integrated over omega_h t, X0 in the same units), the closed loop designed at 6 extends the airfoil's envelope near a_e = -0.2 and the aircraft's cost map has a second ridge at U_des 7-8, as the paper says; read in seconds, neither happens (see the weighting study in the README)."
     confidence: medium
   tailoring_objective_rule:
@@ -85,12 +89,35 @@ assumptions:
     field: tailoring.objective_rule
     source: "Paper: the objective speed is the lowest selected speed at which the system is unstable, judged by F_s > 0 (which Eq. 16 admits is not always right). 'index' takes F_s >= 0 literally; 'unstable' needs an unstable eigenvalue at U_j; 'interval' (default) takes U_j when the closed loop is unstable anywhere in (U_j-1, U_j], so a flutter hump between the integer speeds (onset 6.35, recovery 6.76 at the start) makes 7 the first objective, as in the paper, and a stable speed with a spuriously positive F_s never becomes the objective."
     confidence: medium
+  flap_states_weighted:
+    value: true
+    alternatives: [false]
+    field: control.Q
+    source: "Paper: X holds the control surface deflections and rates, and C is the identity with zeros on the aerodynamic states only, so Q = I weighs beta and beta_dot; that C selects 'a combination of states' leaves room to read the actuator states as unweighted. false sets Q = 0 on outputs beta and beta_dot, on top of control.Q (issue 9's probe: then the aircraft's initial design is unstable at 4 and 5)."
+    confidence: medium
+  initial_rate_units:
+    value: weighting
+    alternatives: [rad_per_s]
+    field: control.x0_rates
+    source: "Paper (Eq. 10): alpha_e(0) = 0.1745 rad, alpha_e_dot(0) = -0.07635 rad/s. 'weighting' reads the rate per unit of the LQR weighting's time omega_ref t (with omega_h, -3.8 rad/s), consistent with Q and R; 'rad_per_s' takes the printed unit literally and divides the rate by omega_ref."
+    confidence: low
+  tail_load_scaling:
+    value: tail_section
+    alternatives: []
+    field: null            # fixed in the model; documented here
+    source: "Paper: the three-DOF loads are converted for the four-DOF model 'by applying a scaling factor together with load and coordinate transformations' (its Ref. 9, not available). Read as the tail being a Theodorsen section of semichord b_t (lift scaled by b_t/b, moment by (b_t/b)^2, its own reduced time). Only Fig. 2 has a tail (b_t/b = 0 in Figs. 3, 4 and both runs) and there b_t/b is the swept axis, so another factor relabels that axis; tail_aerodynamics holds the open alternative (quasi-steady)."
+    confidence: medium
   wing_coordinates:
     value: relative
     alternatives: []
     field: null            # fixed in the model; documented here
     source: "Wing plunge h and pitch alpha_e are measured relative to the fuselage (the springs act on them); absolute plunge h + (x_bar + a_e) theta, pitch theta + alpha_e."
     confidence: medium
+
+# Every set of crossings is cross-checked against the count of unstable eigenvalues on a sweep
+# of this many airspeeds (aeroservo.stability); a search may coarsen it for screening.
+stability:
+  sweep_points: 400
 
 # Open-loop stability boundaries.
 open_loop:

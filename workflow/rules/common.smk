@@ -20,7 +20,7 @@ os.environ.update(
 )
 sys.path.insert(0, str(ROOT / "src"))
 
-from aeroservo.cases import aircraft_from_config, airfoil_from_config, tailoring_settings  # noqa: E402
+from aeroservo.cases import aircraft_from_config, airfoil_from_config, check_assumption_ranges, tailoring_settings  # noqa: E402
 from aeroservo.tailoring import validate_settings  # noqa: E402
 from aeroservo.products import COST_GRID_FIGURES, udes_label  # noqa: E402
 
@@ -41,6 +41,7 @@ PRODUCT_FIGURES = {
 def check_models(cfg, where):
     """Build every model a configuration defines, so a bad value fails at start-up naming its key."""
     try:
+        check_assumption_ranges(cfg["assumptions"])
         airfoil = airfoil_from_config(cfg["airfoil"], cfg["assumptions"])
         aircraft = aircraft_from_config(cfg["airfoil"], cfg["aircraft"], cfg["assumptions"])
         for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):

@@ -47,6 +47,7 @@ rule cost_grid:
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
+        sweep_points=cfg("stability", "sweep_points"),
     conda:
         ENV
     log:
@@ -66,6 +67,7 @@ rule airfoil_closed_loop_boundaries:
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
+        sweep_points=cfg("stability", "sweep_points"),
     conda:
         ENV
     log:

@@ -12,6 +12,7 @@ rule aircraft_open_loop_boundaries:
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
+        sweep_points=cfg("stability", "sweep_points"),
     conda:
         ENV
     log:
@@ -30,6 +31,7 @@ rule airfoil_open_loop_boundaries:
         grid=cfg("open_loop", "airfoil"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
+        sweep_points=cfg("stability", "sweep_points"),
     conda:
         ENV
     log:

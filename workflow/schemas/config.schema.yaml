@@ -78,6 +78,15 @@ definitions:
       field: {type: [string, "null"]}
       source: {type: string, minLength: 10}
       confidence: {enum: [high, medium, low]}
+      range:
+        type: object
+        description: the interval a numeric unknown is searched over, and where that interval comes from
+        additionalProperties: false
+        required: [min, max, source]
+        properties:
+          min: {type: number}
+          max: {type: number}
+          source: {type: string, minLength: 10}
 properties:
   airfoil:
     type: object
@@ -106,7 +115,8 @@ properties:
     additionalProperties: false
     required: [x_beta, stiffness_convention, actuator_damping, time_unit, lag_realisation,
                wagner_approximation, body_mass_ratio, tail_aerodynamics, lqr_weighting,
-               tailoring_objective_rule, wing_coordinates]
+               tailoring_objective_rule, wing_coordinates, flap_states_weighted, initial_rate_units,
+               tail_load_scaling]
     properties:
       x_beta:
         allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {type: number, minimum: -0.5, maximum: 0.5}}}]
@@ -125,11 +135,28 @@ properties:
       tail_aerodynamics:
         allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {enum: [unsteady, quasi_steady]}}}]
       lqr_weighting:
-        allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {enum: [omega_h, seconds]}}}]
+        allOf: [{$ref: "#/definitions/assumption"},
+                {properties: {value: {oneOf: [{enum: [omega_h, seconds]}, {type: number, exclusiveMinimum: 0}]}}}]
       tailoring_objective_rule:
         allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {enum: [interval, unstable, index]}}}]
       wing_coordinates:
         allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {enum: [relative]}}}]
+      flap_states_weighted:
+        allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {type: boolean}}}]
+      initial_rate_units:
+        allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {enum: [weighting, rad_per_s]}}}]
+      tail_load_scaling:
+        allOf: [{$ref: "#/definitions/assumption"}, {properties: {value: {enum: [tail_section]}}}]
+  stability:
+    type: object
+    additionalProperties: false
+    required: [sweep_points]
+    properties:
+      sweep_points:
+        type: integer
+        minimum: 10
+        maximum: 100000
+        description: airspeeds of the unstable-count sweep that cross-checks every set of crossings
   open_loop:
     type: object
     additionalProperties: false
@@ -271,5 +298,5 @@ properties:
         properties:
           U: {$ref: "#/definitions/speed_grid"}
           outputs: {$ref: "#/definitions/outputs"}
-required: [airfoil, aircraft, assumptions, open_loop, control, cost_grid, closed_loop, pole_zero, weighting_study,
-           tailoring]
+required: [airfoil, aircraft, assumptions, stability, open_loop, control, cost_grid, closed_loop, pole_zero,
+           weighting_study, tailoring]

@@ -11,5 +11,5 @@ failed = frame[frame["status"] != "ok"]
 log.info("%d grid points from %d chunks; %d not solved by the fast path or failed: %s", len(frame),
          len(snakemake.input.chunks), len(failed), failed["status"].value_counts().to_dict())  # noqa: F821
 adapter.write_csv(frame, snakemake.output.cost)  # noqa: F821
-adapter.write_csv(open_loop_summary(p.grid, p.model, p.airfoil, p.aircraft, p.assumptions),
+adapter.write_csv(open_loop_summary(p.grid, p.model, p.airfoil, p.aircraft, p.assumptions, sweep_points=p.sweep_points),
                   snakemake.output.boundaries)  # noqa: F821

@@ -4,7 +4,8 @@ from aeroservo.products import open_loop_tables
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
-crossings, summary = open_loop_tables(p.grid, p.airfoil, p.assumptions, aircraft=p.get("aircraft"))
+crossings, summary = open_loop_tables(p.grid, p.airfoil, p.assumptions, aircraft=p.get("aircraft"),
+                                      sweep_points=p.sweep_points)
 bad = summary[~summary["consistent"]]
 if len(bad):
     log.warning("%d cases whose crossings disagree with the unstable-count sweep:\n%s", len(bad), bad)
