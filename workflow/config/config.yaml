@@ -93,7 +93,7 @@ assumptions:
     value: true
     alternatives: [false]
     field: control.Q
-    source: "Paper: X holds the control surface deflections and rates, and C is the identity with zeros on the aerodynamic states only, so Q = I weighs beta and beta_dot; that C selects 'a combination of states' leaves room to read the actuator states as unweighted. false sets Q = 0 on outputs beta and beta_dot, on top of control.Q (issue 9's probe: then the aircraft's initial design is unstable at 4 and 5)."
+    source: "Paper: X holds the control surface deflections and rates, and C is the identity with zeros on the aerodynamic states only, so Q = I weighs beta and beta_dot; since C only picks which states enter J, the actuator states could as well have been left out. false sets Q = 0 on outputs beta and beta_dot, on top of control.Q (issue 9's probe: then the aircraft's initial design is unstable at 4 and 5)."
     confidence: medium
   initial_rate_units:
     value: weighting
@@ -105,7 +105,7 @@ assumptions:
     value: tail_section
     alternatives: []
     field: null            # fixed in the model; documented here
-    source: "Paper: the three-DOF loads are converted for the four-DOF model 'by applying a scaling factor together with load and coordinate transformations' (its Ref. 9, not available). Read as the tail being a Theodorsen section of semichord b_t (lift scaled by b_t/b, moment by (b_t/b)^2, its own reduced time). Only Fig. 2 has a tail (b_t/b = 0 in Figs. 3, 4 and both runs) and there b_t/b is the swept axis, so another factor relabels that axis; tail_aerodynamics holds the open alternative (quasi-steady)."
+    source: "Paper: the four-DOF model reuses the three-DOF loads through a scaling factor plus load and coordinate transformations, detailed only in its Ref. 9 (not available). Read as the tail being a Theodorsen section of semichord b_t (lift scaled by b_t/b, moment by (b_t/b)^2, its own reduced time). Only Fig. 2 has a tail (b_t/b = 0 in Figs. 3, 4 and both runs) and there b_t/b is the swept axis, so another factor relabels that axis; tail_aerodynamics holds the open alternative (quasi-steady)."
     confidence: medium
   wing_coordinates:
     value: relative
