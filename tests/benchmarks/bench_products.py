@@ -17,6 +17,7 @@ Run from the repository root::
 
     PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --points 21 --repeat 3
     PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --points 11 --sweep-points 40 --tail-ratios 0 1 3
+    PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --preset screen
     PYTHONPATH=src .venv/bin/python tests/benchmarks/bench_products.py --profile screen
 """
 from __future__ import annotations
@@ -57,6 +58,20 @@ def coarsened(config: dict, points: int, sweep_points: int | None = None, tail_r
     return out
 
 
+def screen_preset(config: dict) -> dict:
+    """Grids coarsened as far as the default configuration's screen verdicts all survive (measured
+    on this project: a_e 21 points, every U_des 37, Fig. 4's U 16 (0.5 steps, so U = 6 is on it),
+    a 40-point cross-checking sweep, Fig. 2 at b_t/b = 0, 1, 3)."""
+    out = coarsened(config, 10**6, sweep_points=40, tail_ratios=(0.0, 1.0, 3.0))
+    for section in (out["open_loop"]["aircraft"], out["open_loop"]["airfoil"], out["closed_loop"],
+                    out["cost_grid"]["aircraft"], out["cost_grid"]["airfoil"]):
+        section["a_e"]["num"] = 21
+    for section in (out["cost_grid"]["aircraft"], out["cost_grid"]["airfoil"]):
+        section["U_des"]["num"] = 37
+    out["pole_zero"]["aircraft"]["U"]["num"] = 16
+    return out
+
+
 def candidate(config: dict, fidelity: str):
     tables = products.claim_tables(config, fidelity)
     return claims.score_claims(tables, {"omega_h": config["airfoil"]["omega_h"]}, claims.claims_at(fidelity))
@@ -81,12 +96,18 @@ def cpu_seconds(function, *args, repeat: int = 1) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=21, help="largest number of points of any grid")
+    parser.add_argument("--preset", choices=["screen"], help="the screen_preset grids instead of --points")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--sweep-points", type=int, help="stability.sweep_points (default: the config's)")
     parser.add_argument("--tail-ratios", type=float, nargs="+", help="Fig. 2's b_t/b values (default: the config's)")
     parser.add_argument("--profile", choices=products.FIDELITIES, help="print a cProfile of one candidate")
     args = parser.parse_args()
-    config = coarsened(yaml.safe_load(CONFIG.read_text()), args.points, args.sweep_points, args.tail_ratios)
+    config = yaml.safe_load(CONFIG.read_text())
+    if args.preset:
+        config = screen_preset(config)
+        args.points = "preset"
+    else:
+        config = coarsened(config, args.points, args.sweep_points, args.tail_ratios)
     if args.profile:
         profiler = cProfile.Profile()
         profiler.runcall(candidate, config, args.profile)
