@@ -91,6 +91,8 @@ def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mappi
     grid : mapping
         ``a_e`` and ``U_des`` grid specs [-], ``tail_ratio`` [-] for the aircraft.
     model : {"airfoil", "aircraft"}
+    airfoil, aircraft, assumptions, control : mapping
+        Config sections (``aircraft`` is not used for the airfoil's grid and may be None).
     rows : sequence of int, optional
         Indices of the a_e rows to solve (one chunk of the grid); default all. Each row is
         solved on its own, so chunks concatenate to the whole grid bit for bit.
@@ -113,7 +115,20 @@ def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mappi
 def open_loop_summary(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mapping | None,
                       assumptions: Mapping, *, sweep_points: int = SWEEP_POINTS) -> pd.DataFrame:
     """Open-loop boundaries of a cost grid's model over its a_e rows, up to its largest U_des
-    (drawn over Figs. 3 and 5); ``sweep_points`` as for :func:`open_loop_tables`."""
+    (drawn over Figs. 3 and 5).
+
+    Parameters
+    ----------
+    grid, model, airfoil, aircraft, assumptions
+        As for :func:`cost_grid_table`.
+    sweep_points : int
+        As for :func:`open_loop_tables`.
+
+    Returns
+    -------
+    DataFrame
+        The summary table of :func:`aeroservo.stability.boundaries_table`.
+    """
     base = model_from_config(model, airfoil, aircraft, assumptions, tail_ratio=grid.get("tail_ratio"))
     a_e = grid_values(grid["a_e"])
     _, boundaries = boundaries_table([base.with_(a_e=float(x)) for x in a_e], [{"a_e [-]": float(x)} for x in a_e],
@@ -124,8 +139,24 @@ def open_loop_summary(grid: Mapping, model: str, airfoil: Mapping, aircraft: Map
 def closed_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping, U_des: float, *,
                        sweep_points: int = SWEEP_POINTS):
     """Airfoil closed-loop crossings and boundaries over ``grid["a_e"]``, the law designed at
-    ``U_des`` [-] held fixed (Fig. 6); as :func:`aeroservo.control.closed_loop_boundaries`
-    (``sweep_points`` as for :func:`open_loop_tables`)."""
+    ``U_des`` held fixed (Fig. 6).
+
+    Parameters
+    ----------
+    grid : mapping
+        The ``closed_loop`` config section: ``a_e`` grid spec [-], ``U_max`` [-].
+    airfoil, assumptions, control : mapping
+        Config sections.
+    U_des : float
+        Design airspeed of every law [-].
+    sweep_points : int
+        As for :func:`open_loop_tables`.
+
+    Returns
+    -------
+    crossings, boundaries : DataFrame
+        As :func:`aeroservo.control.closed_loop_boundaries`.
+    """
     a_e = grid_values(grid["a_e"])
     models = [model_from_config("airfoil", airfoil, None, assumptions, a_e=float(x)) for x in a_e]
     labels = [{"a_e [-]": float(x)} for x in a_e]
@@ -142,6 +173,8 @@ def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, cont
     ----------
     run : mapping
         A ``tailoring.<run>`` config entry (``design0``, ``settings``, ``tail_ratio``).
+    airfoil, assumptions, control, aircraft : mapping
+        Config sections; ``aircraft`` None for the airfoil's run.
     max_cycles : int, optional
         Overrides ``run["settings"]["max_cycles"]``; 0 evaluates the initial design only.
     """
@@ -182,6 +215,8 @@ def pole_zero_table(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircr
     grid : mapping
         ``U`` grid spec [-], ``outputs`` (channel names); without ``run``, ``a_e`` (list of
         [-] or ``"final"``) and ``tail_ratio`` [-].
+    airfoil, assumptions, aircraft : mapping
+        Config sections; ``aircraft`` None for the airfoil.
     run : mapping, optional
         A ``tailoring.<run>`` entry: the table is of that run's final structure (Fig. 12).
     history : DataFrame, optional
@@ -213,6 +248,8 @@ def root_locus_table(run: Mapping, U: Mapping, airfoil: Mapping, assumptions: Ma
         A ``tailoring.<run>`` entry (``design0``, ``tail_ratio``).
     U : mapping
         Airspeed grid spec [-].
+    airfoil, assumptions, control, aircraft : mapping
+        Config sections; ``aircraft`` None for the airfoil's run.
     history : DataFrame
         The run's history (its last row is the final design).
 
@@ -248,7 +285,19 @@ def _closed_loop_names(config: Mapping) -> list[str]:
 
 
 def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
-    """Names of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them)."""
+    """Names of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them).
+
+    Parameters
+    ----------
+    config : mapping
+        A whole configuration (its ``closed_loop.U_des`` names the Fig. 6 tables).
+    fidelity : {"screen", "full"}
+
+    Returns
+    -------
+    tuple of str
+        Sorted file names.
+    """
     _check_fidelity(fidelity)
     names = ["fig02_crossings.csv", "fig02_boundaries.csv", "fig06_open_loop_crossings.csv",
              "fig06_open_loop_boundaries.csv", "fig04_poles_zeros.csv", *_closed_loop_names(config),
