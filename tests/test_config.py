@@ -12,7 +12,8 @@ import yaml
 from aeroservo.cases import airfoil_from_config, aircraft_from_config, control_settings, tailoring_settings
 from aeroservo.control import cost_grid
 from aeroservo.tailoring import validate_settings
-from config_checks import ConfigError, config_errors, load_yaml, udes_label
+from aeroservo.products import udes_label
+from config_checks import ConfigError, config_errors, load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = "workflow/config/config.yaml"

@@ -7,11 +7,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import numpy as np
+
 from .models import Aircraft, Airfoil
 from .theodorsen import JONES_WAGNER
 
 __all__ = ["WAGNER_APPROXIMATIONS", "assumption_values", "airfoil_from_config", "aircraft_from_config",
-           "entries_for", "control_settings", "tailoring_settings", "final_design"]
+           "entries_for", "FLAP_OUTPUTS", "check_assumption_ranges", "output_weight_overrides", "control_settings",
+           "tailoring_settings", "final_design", "grid_values"]
 
 #: Named exponential Wagner approximations selectable by the ``wagner_approximation`` assumption.
 WAGNER_APPROXIMATIONS = {"jones": JONES_WAGNER}
@@ -31,6 +34,27 @@ def assumption_values(assumptions: Mapping, target: str) -> dict:
                              + ", ".join(map(repr, WAGNER_APPROXIMATIONS)))
         out["wagner"] = WAGNER_APPROXIMATIONS[key]
     return out
+
+
+def check_assumption_ranges(assumptions: Mapping) -> None:
+    """Check the ``range`` of every numeric assumption: ``min < max`` and a numeric ``value``
+    inside it (a named value, e.g. ``lqr_weighting = "omega_h"``, is not checked).
+
+    Raises
+    ------
+    ValueError
+        Naming the assumption, its range and the offending value.
+    """
+    for name, entry in assumptions.items():
+        span = entry.get("range")
+        if span is None:
+            continue
+        lo, hi = float(span["min"]), float(span["max"])
+        if not lo < hi:
+            raise ValueError(f"invalid assumptions.{name}.range = [{lo:g}, {hi:g}]: min must be < max")
+        value = entry["value"]
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and not lo <= value <= hi:
+            raise ValueError(f"invalid assumptions.{name}.value = {value!r}: outside its range [{lo:g}, {hi:g}]")
 
 
 def airfoil_from_config(airfoil: Mapping, assumptions: Mapping, **overrides) -> Airfoil:
@@ -89,15 +113,35 @@ def entries_for(model, values: Mapping | None) -> dict:
     return {name: value for name, value in (values or {}).items() if name in names}
 
 
+#: Outputs of the flap (actuator) states, left out of Q when ``flap_states_weighted`` is false.
+FLAP_OUTPUTS = ("beta", "beta_dot")
+
+
+def output_weight_overrides(control: Mapping, assumptions: Mapping, model) -> dict | None:
+    """The Q entries of ``model`` that differ from 1, by output name (None: Q = I, the paper's choice).
+
+    ``control.Q`` (the entries naming ``model``'s outputs, :func:`entries_for`), with beta and
+    beta_dot weighted 0 when the ``flap_states_weighted`` assumption is false (an entry absent
+    from ``assumptions`` means weighted).
+    """
+    weights = dict(control["Q"])
+    if not assumptions.get("flap_states_weighted", {}).get("value", True):
+        weights.update({name: 0.0 for name in FLAP_OUTPUTS})
+    return entries_for(model, weights) or None
+
+
 def control_settings(control: Mapping, assumptions: Mapping, model) -> dict:
     """Keyword arguments of :func:`aeroservo.control.lqr_design` for ``model`` from the config sections.
 
     ``control.Q`` and ``control.X0`` are shared by the airfoil and the aircraft: ``model`` takes
     the entries that name its own outputs and states (:func:`entries_for`; the airfoil has no
-    ``theta``, so ``Q: {theta: 2.0}`` weights the aircraft's body pitch only).
+    ``theta``, so ``Q: {theta: 2.0}`` weights the aircraft's body pitch only). ``weighting`` is the
+    ``lqr_weighting`` assumption (a name or omega_ref [rad/s]); ``x0_rates`` the
+    ``initial_rate_units`` one (default ``"weighting"`` when absent).
     """
-    return {"Q": entries_for(model, control["Q"]) or None, "R": float(control["R"]),
-            "X0": entries_for(model, control["X0"]), "weighting": assumptions["lqr_weighting"]["value"]}
+    return {"Q": output_weight_overrides(control, assumptions, model), "R": float(control["R"]),
+            "X0": entries_for(model, control["X0"]), "weighting": assumptions["lqr_weighting"]["value"],
+            "x0_rates": assumptions.get("initial_rate_units", {}).get("value", "weighting")}
 
 
 def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, model) -> dict:
@@ -117,3 +161,9 @@ def final_design(history, parameters) -> dict:
     """The last design of a tailoring history table (one row per cycle)."""
     last = history.sort_values("cycle").iloc[-1]
     return {name: float(last[name]) for name in parameters}
+
+
+def grid_values(spec: Mapping) -> np.ndarray:
+    """``numpy.linspace`` from a config grid ``{start, stop, num}``, rounded to 12 digits so
+    grid values print exactly (e.g. -0.4, not -0.39999999999999997) [the spec's unit]."""
+    return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)

@@ -7,17 +7,11 @@ import numpy as np
 import pandas as pd
 
 from .cases import entries_for
+from .claims import ridge_speed
 from .control import closed_loop_boundaries, cost_grid
 from .stability import stability_boundaries
 
 __all__ = ["weighting_study", "key_results", "sweep_table"]
-
-
-def _ridge_speed(J_row, U):
-    """Design speed of the highest interior local maximum of J along U (nan if none)."""
-    J_row = np.asarray(J_row)
-    inner = np.flatnonzero((J_row[1:-1] > J_row[:-2]) & (J_row[1:-1] > J_row[2:])) + 1
-    return float(U[inner[np.argmax(J_row[inner])]]) if inner.size else np.nan
 
 
 def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.0, U_max: float = 15.0,
@@ -74,7 +68,7 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
              bool(closed_div_0 < open_div_0)),
         ]
         grid = cost_grid(aircraft, list(ridge_a_e), U_ridge, X0=entries_for(aircraft, X0), weighting=w)
-        ridges = [_ridge_speed(grid.J[i], U_ridge) for i in range(len(ridge_a_e))]
+        ridges = [ridge_speed(grid.J[i], U_ridge) for i in range(len(ridge_a_e))]
         in_band = [7.0 <= r <= 8.0 for r in ridges]
         rows.append((w, "aircraft: cost ridge speed at a_e = " + ", ".join(f"{x:g}" for x in ridge_a_e),
                      ", ".join("none" if np.isnan(r) else f"{r:.2f}" for r in ridges),
@@ -82,7 +76,8 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     return pd.DataFrame(rows, columns=["weighting", "metric", "value", "paper", "agrees"])
 
 
-def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str = "omega_h",
+def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str | float = "omega_h",
+                x0_rates: str = "weighting",
                 airfoil_run=None, aircraft_run=None, a_e=None, U_des: float = 6.0,
                 U_max: float = 15.0, tail_ratio: float = 1.0) -> pd.DataFrame:
     """The results an assumption might move, for one set of models and settings.
@@ -91,7 +86,7 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
     ----------
     airfoil, aircraft : Airfoil, Aircraft
         The paper's models under the assumptions being tested (the aircraft without tail).
-    X0, Q, R, weighting
+    X0, Q, R, weighting, x0_rates
         LQR settings (see :func:`aeroservo.control.lqr_design`), shared by both models: each
         takes the entries of ``X0`` and ``Q`` that name its own states
         (:func:`aeroservo.cases.entries_for`).
@@ -124,14 +119,14 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
                  stability_boundaries(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio), U_max).first("flutter")))
     def law(model):
         weights = entries_for(model, Q) or None if isinstance(Q, Mapping) else Q  # an array: as it is
-        return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting)
+        return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting, x0_rates=x0_rates)
 
     U_peak = np.linspace(5.0, 7.0, 41)
     peak = cost_grid(airfoil, [-0.4], U_peak, **law(airfoil))
-    rows.append(("airfoil cost peak U_des, a_e = -0.4", _ridge_speed(peak.J[0], U_peak)))
+    rows.append(("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak)))
     U_ridge = np.linspace(6.5, 9.5, 61)
     ridge = cost_grid(aircraft, [-0.3], U_ridge, **law(aircraft))
-    rows.append(("aircraft cost ridge U_des, a_e = -0.3", _ridge_speed(ridge.J[0], U_ridge)))
+    rows.append(("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge)))
     a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
     _, summary = closed_loop_boundaries([airfoil.with_(a_e=float(x)) for x in a_e],
                                         [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law(airfoil))

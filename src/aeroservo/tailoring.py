@@ -337,8 +337,8 @@ def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
         out["free"] = {"default": _names("free", free, params), "overrides": []}
 
     mc = s["max_cycles"]
-    if not (isinstance(mc, numbers.Integral) and not isinstance(mc, bool) and mc >= 1):
-        raise _err("max_cycles", mc, "an integer >= 1")
+    if not (isinstance(mc, numbers.Integral) and not isinstance(mc, bool) and mc >= 0):
+        raise _err("max_cycles", mc, "an integer >= 0 (0: evaluate the initial design only)")
     out["max_cycles"] = int(mc)
 
     conv = s["convergence"]
@@ -381,8 +381,8 @@ def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
     if not (_finite(s["rho"]) and s["rho"] > 0):
         raise _err("rho", s["rho"], "a finite number > 0")
     out["rho"] = float(s["rho"])
-    if s["weighting"] not in WEIGHTINGS:
-        raise _err("weighting", s["weighting"], f"one of {WEIGHTINGS}")
+    if not (s["weighting"] in WEIGHTINGS or (_finite(s["weighting"]) and s["weighting"] > 0)):
+        raise _err("weighting", s["weighting"], f"one of {WEIGHTINGS} or a time scale omega_ref > 0 [rad/s]")
     out["weighting"] = s["weighting"]
     if s["time_unit"] not in sens.TIME_UNITS:
         raise _err("time_unit", s["time_unit"], f"one of {sens.TIME_UNITS}")

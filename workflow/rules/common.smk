@@ -52,9 +52,10 @@ def quote_script_interpreter():
 
 quote_script_interpreter()
 
-from aeroservo.cases import aircraft_from_config, airfoil_from_config, tailoring_settings  # noqa: E402
+from aeroservo.cases import aircraft_from_config, airfoil_from_config, check_assumption_ranges, tailoring_settings  # noqa: E402
 from aeroservo.tailoring import validate_settings  # noqa: E402
-from config_checks import ConfigError, check_config, load_yaml, udes_label  # noqa: E402 (workflow/scripts)
+from aeroservo.products import COST_GRID_FIGURES, udes_label  # noqa: E402
+from config_checks import ConfigError, check_config, load_yaml  # noqa: E402 (workflow/scripts)
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 STUDY_SCHEMA = ROOT / "workflow" / "schemas" / "study.schema.yaml"
@@ -73,6 +74,7 @@ PRODUCT_FIGURES = {
 def check_models(cfg, where):
     """Build every model a configuration defines, so a bad value fails at start-up naming its key."""
     try:
+        check_assumption_ranges(cfg["assumptions"])
         airfoil = airfoil_from_config(cfg["airfoil"], cfg["assumptions"])
         aircraft = aircraft_from_config(cfg["airfoil"], cfg["aircraft"], cfg["assumptions"])
         for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):
@@ -230,7 +232,7 @@ def script_inputs(*names):
 
 
 # Cost-grid figures and the model whose grid they show.
-COST_GRID_MODEL = {"fig03": "aircraft", "fig05": "airfoil"}
+COST_GRID_MODEL = COST_GRID_FIGURES
 
 
 def cost_grid_chunks(wildcards):

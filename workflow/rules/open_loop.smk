@@ -3,7 +3,7 @@
 
 rule aircraft_open_loop_boundaries:
     input:
-        script_inputs("stability", "cases"),
+        script_inputs("products"),
     output:
         crossings="{root}/data/fig02_crossings.csv",
         boundaries="{root}/data/fig02_boundaries.csv",
@@ -12,6 +12,7 @@ rule aircraft_open_loop_boundaries:
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
+        sweep_points=cfg("stability", "sweep_points"),
     conda:
         ENV
     log:
@@ -22,7 +23,7 @@ rule aircraft_open_loop_boundaries:
 
 rule airfoil_open_loop_boundaries:
     input:
-        script_inputs("stability", "cases"),
+        script_inputs("products"),
     output:
         crossings="{root}/data/fig06_open_loop_crossings.csv",
         boundaries="{root}/data/fig06_open_loop_boundaries.csv",
@@ -30,6 +31,7 @@ rule airfoil_open_loop_boundaries:
         grid=cfg("open_loop", "airfoil"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
+        sweep_points=cfg("stability", "sweep_points"),
     conda:
         ENV
     log:

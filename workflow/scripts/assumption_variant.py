@@ -1,6 +1,6 @@
 """Adapter: the key results under one variant of the assumptions (one job of the sweep)."""
 import adapter
-from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, tailoring_settings
+from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, grid_values, tailoring_settings
 from aeroservo.sweeps import key_results
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
@@ -16,7 +16,7 @@ study = c["weighting_study"]
 # control.Q and X0 are shared: key_results gives each model the entries that name its own states
 frame = key_results(models["airfoil"], models["aircraft"],
                     **control_settings(c["control"], c["assumptions"], models["aircraft"]),
-                    airfoil_run=runs["airfoil"], aircraft_run=runs["aircraft"], a_e=adapter.linspace(study["a_e"]),
+                    airfoil_run=runs["airfoil"], aircraft_run=runs["aircraft"], a_e=grid_values(study["a_e"]),
                     U_des=study["U_des"], U_max=study["U_max"])
 frame.insert(0, "assumption_value", str(snakemake.params.value))  # noqa: F821
 frame.insert(0, "assumption", w.assumption)

@@ -9,20 +9,19 @@ No science here; used by the Snakefile and workflow/rules/common.smk. What is ch
   integer (JSON schema's ``integer`` takes 41.0), a grid whose ends differ (keyword
   ``x-nonzero-span`` in the schema), every number finite (no .nan or .inf anywhere) and no more
   cost-grid chunks than shear-centre rows;
-- the file label of a design speed (:func:`udes_label`) is the value exactly, so distinct speeds
-  (the schema makes ``closed_loop.U_des`` unique) never share a file.
+- distinct design speeds (the schema makes ``closed_loop.U_des`` unique) never share a file: their
+  label (:func:`aeroservo.products.udes_label`) is the value exactly.
 """
 from __future__ import annotations
 
 import math
 import numbers
-from decimal import Decimal
 from pathlib import Path
 
 import jsonschema
 import yaml
 
-__all__ = ["ConfigError", "load_yaml", "udes_label", "config_errors", "check_config"]
+__all__ = ["ConfigError", "load_yaml", "config_errors", "check_config"]
 
 
 class ConfigError(ValueError):
@@ -93,13 +92,6 @@ def load_yaml(path, what: str = "", name=None) -> dict:
         kind = "list" if isinstance(data, list) else f"single value {data!r}"
         raise ConfigError(f"{_where(name, node.start_mark)}: the document is a {kind}; it must be a mapping{holds}")
     return data
-
-
-def udes_label(U) -> str:
-    """The file label of a design speed: the shortest decimal that reads back as the same float,
-    with at least one decimal (6 -> "6.0" as in fig06_udes6.0.png, 6.25 -> "6.25")."""
-    text = format(Decimal(repr(float(U))), "f")
-    return text if "." in text else text + ".0"
 
 
 def _is_int(value) -> bool:
