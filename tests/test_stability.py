@@ -119,6 +119,30 @@ def test_invalid_speed_range_rejected(U_max):
         stability_boundaries(Airfoil(), U_max)
 
 
+@pytest.mark.parametrize("model, U_max, onsets", [
+    (Airfoil(a_e=-0.4), 1e6, {"flutter": 6.00684, "divergence": np.sqrt(200)}),
+    (Aircraft(), 3000.0, {"flutter": 5.66172}),
+])
+def test_wide_speed_range_keeps_every_crossing(model, U_max, onsets):
+    # tolerances taken from ||A(U_max)|| ~ U_max**2 once hid these low-speed onsets
+    sb = stability_boundaries(model, U_max)
+    for kind, U in onsets.items():
+        assert sb.first(kind) == pytest.approx(U, rel=1e-5)
+
+
+def test_cross_check_flags_a_crossing_missed_below_the_linear_sweep(monkeypatch):
+    import aeroservo.stability as stability
+
+    real_roots = stability._quadratic_real_roots
+    # lose every flutter candidate (bialternate sums are larger than A itself)
+    assert stability_boundaries(Aircraft(), 3000.0).consistent
+    monkeypatch.setattr(stability, "_quadratic_real_roots",
+                        lambda M0, *rest: real_roots(M0, *rest) if M0.shape[0] < 20 else np.array([]))
+    sb = stability_boundaries(Aircraft(), 3000.0)  # both onsets lie below the linear sweep's 7.5
+    assert sb.first("flutter") == np.inf
+    assert not sb.consistent and "disagrees" in sb.message
+
+
 def test_boundaries_table_columns_and_infinite_when_absent():
     crossings, summary = boundaries_table([Airfoil(a_e=-0.6), Airfoil(a_e=-0.4)],
                                           [{"a_e [-]": -0.6}, {"a_e [-]": -0.4}], 15.0)

@@ -26,8 +26,14 @@ __all__ = [
     "boundaries_table",
 ]
 
-#: Crossings are sought in (U_FLOOR * U_max, U_max]; U = 0 itself is a degenerate point.
+#: Crossings are sought in (U_FLOOR * min(U_max, FLOOR_SCALE), U_max]; U = 0 itself is a
+#: degenerate point. The floor stops growing beyond FLOOR_SCALE so that a wide range does not
+#: swallow a low-speed crossing.
 U_FLOOR = 1e-6
+FLOOR_SCALE = 100.0
+#: Low-speed points added geometrically below the linear sweep of the cross-check, so that a
+#: crossing missed below its first point cannot hide in the starting count.
+LOW_SWEEP_POINTS = 40
 
 
 @dataclass(frozen=True)
@@ -118,7 +124,7 @@ def bialternate_sum(A: np.ndarray) -> np.ndarray:
 def _quadratic_real_roots(M0, M1, M2, U_max, imag_tol=1e-6):
     """Real roots in (U_floor, U_max] of ``det(M0 + U M1 + U^2 M2) = 0`` by companion linearisation.
 
-    Roots below ``U_FLOOR * U_max`` are dropped: at U = 0 the lag states (and the aircraft's
+    Roots below :func:`_floor` are dropped: at U = 0 the lag states (and the aircraft's
     unsprung body pitch) have zero eigenvalues, which show up as roots of order 1e-20.
     """
     m = M0.shape[0]
@@ -129,7 +135,23 @@ def _quadratic_real_roots(M0, M1, M2, U_max, imag_tol=1e-6):
     lam = lam[np.isfinite(lam)]
     scale = np.maximum(1.0, np.abs(lam))
     real = lam[np.abs(lam.imag) <= imag_tol * scale].real
-    return np.sort(real[(real > U_FLOOR * U_max) & (real <= U_max * (1 + 1e-9))])
+    return np.sort(real[(real > _floor(U_max)) & (real <= U_max * (1 + 1e-9))])
+
+
+def _floor(U_max):
+    """Lowest airspeed at which crossings are sought [-]."""
+    return U_FLOOR * min(U_max, FLOOR_SCALE)
+
+
+def _matrix_scale(A0, A1, A2, U):
+    """Bound ``max(||A0|| + U ||A1|| + U**2 ||A2||, 1)`` on ``||A(U)||_2`` [1/s], U scalar or array.
+
+    The scale of the eigenvalues' rounding error; it grows like U**2, so tolerances taken at
+    U_max would hide every mode whose real part is small at lower speeds.
+    """
+    n0, n1, n2 = (np.linalg.norm(M, 2) for M in (A0, A1, A2))
+    U = np.asarray(U, dtype=float)
+    return np.maximum(n0 + U * n1 + U * U * n2, 1.0)
 
 
 def _tracked_real_part(coeffs_A, target):
@@ -154,9 +176,18 @@ def _polish(A_of_U, U_c, lam_c, U_max):
     return None  # the real part touches zero without changing sign: not a crossing
 
 
-def _count_unstable(A_stack, tol):
-    ev = np.linalg.eigvals(A_stack)
-    return (ev.real > tol).sum(axis=-1)
+def _count_unstable(A0, A1, A2, U):
+    """Eigenvalues of ``A(U)`` with ``Re > 1e-12 ||A(U)||`` (accurate to ~1e-15 ||A||), per speed."""
+    ev = np.linalg.eigvals(A0 + U[:, None, None] * A1 + (U**2)[:, None, None] * A2)
+    tol = 1e-12 * _matrix_scale(A0, A1, A2, U)
+    return (ev.real > tol[:, None]).sum(axis=-1)
+
+
+def _cross_check_speeds(U_max, sweep_points):
+    """Sweep of the independent count: geometric from the floor, then linear up to ``U_max`` [-]."""
+    linear = np.linspace(U_max / sweep_points, U_max, sweep_points)
+    low = np.geomspace(10 * _floor(U_max), linear[0], LOW_SWEEP_POINTS + 1)[:-1]
+    return np.concatenate([low[low < linear[0]], linear])
 
 
 def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 400) -> StabilityBoundaries:
@@ -167,7 +198,10 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     model : Airfoil or Aircraft
         Anything with ``coefficients()`` returning a :class:`~aeroservo.models.PolynomialStateSpace`.
     U_max : float
-        Upper end of the airspeed range ``U/(b omega_h)`` [-].
+        Upper end of the airspeed range ``U/(b omega_h)`` [-]. Far beyond the crossings
+        (above about 1e3 for the airfoil) a mode whose real part decays towards zero falls
+        below the count's rounding tolerance, and ``consistent`` turns False: it is never
+        True on crossings the count does not confirm.
     gain : ndarray of shape (1, n), optional
         Fixed state feedback ``u = G x`` (closed loop ``A(U) + B G``); open loop if None.
     sweep_points : int
@@ -195,9 +229,6 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     def A_of_U(U):
         return A0 + U * A1 + U * U * A2
 
-    norm = max(np.linalg.norm(A_of_U(U_max), 2), 1.0)
-    # eigenvalues of these matrices are accurate to ~1e-15 ||A||; count Re > 1e-12 ||A|| as unstable
-    zero_tol = 1e-12 * norm
 
     candidates = []
     for U in _quadratic_real_roots(A0, A1, A2, U_max):
@@ -207,6 +238,7 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
 
     crossings: list[Crossing] = []
     for U_c, kind in candidates:
+        norm = _matrix_scale(A0, A1, A2, U_c)
         ev = np.linalg.eigvals(A_of_U(U_c))
         if kind == "divergence":
             near = ev[np.abs(ev.imag) <= 1e-8 * norm]
@@ -229,8 +261,8 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     crossings.sort(key=lambda c: c.U)
 
     # Independent cross-check: unstable counts on a sweep must follow from the crossings.
-    U_sweep = np.linspace(U_max / sweep_points, U_max, sweep_points)
-    counts = _count_unstable(A0 + U_sweep[:, None, None] * A1 + (U_sweep**2)[:, None, None] * A2, zero_tol)
+    U_sweep = _cross_check_speeds(U_max, sweep_points)
+    counts = _count_unstable(A0, A1, A2, U_sweep)
     start = int(counts[0]) - sum(_step(c) for c in crossings if c.U < U_sweep[0])
     expected = start + np.array([sum(_step(c) for c in crossings if c.U < U) for U in U_sweep])
     bad = np.flatnonzero(counts != expected)
