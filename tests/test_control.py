@@ -6,6 +6,7 @@ from scipy.integrate import solve_ivp
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
 from aeroservo.control import (channel_zeros, closed_loop_boundaries, closed_loop_root_locus, cost_grid,
                                initial_state, lqr_design, output_weights, pole_zero_migration)
+from aeroservo.stability import stability_boundaries
 
 X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}
 
@@ -128,3 +129,31 @@ def test_closed_loop_root_locus_is_stable_at_the_design_speed():
     locus = closed_loop_root_locus(af, G, [5.0, 6.0, 7.0])
     at6 = locus[locus["U [-]"] == 6.0]
     assert len(at6) == 8 and (at6["real [1/s]"] < 0).all()
+
+
+@pytest.mark.parametrize("call, argument", [
+    (lambda m: lqr_design(m, -1.0), "U_des"),
+    (lambda m: lqr_design(m, float("nan")), "U_des"),
+    (lambda m: cost_grid(m, [-0.4], [-6.0], X0={"alpha_e": 0.1}), "U_des"),
+    (lambda m: cost_grid(m, [-0.4], [6.0, float("nan")], X0={"alpha_e": 0.1}), "U_des"),
+    (lambda m: channel_zeros(m, -1.0, "h"), "U"),
+    (lambda m: pole_zero_migration(m, [1.0, -2.0], ["h"]), "U_values"),
+    (lambda m: closed_loop_root_locus(m, np.zeros((1, 8)), [-1.0]), "U_values"),
+])
+def test_negative_or_nan_airspeed_rejected_naming_the_argument(call, argument):
+    with pytest.raises(ValueError, match=rf"invalid {argument} = .*finite nondimensional airspeed >= 0"):
+        call(Airfoil())
+
+
+@pytest.mark.parametrize("call", [
+    lambda m: lqr_design(m, 6.0),
+    lambda m: cost_grid(m, [-0.4], [6.0], X0={"alpha_e": 0.1}),
+    lambda m: channel_zeros(m, 6.0, "h"),
+    lambda m: output_weights(m),
+    lambda m: stability_boundaries(m, 10.0),
+    lambda m: closed_loop_boundaries([Airfoil(), m], [{}, {}], 6.0, 10.0),
+])
+@pytest.mark.parametrize("not_a_model", ["airfoil", None, [Airfoil()]])
+def test_non_model_first_argument_is_a_type_error_naming_it(call, not_a_model):
+    with pytest.raises(TypeError, match=r"invalid models?(\[1\])?: got .*must be an Airfoil or an Aircraft"):
+        call(not_a_model)

@@ -137,6 +137,11 @@ def test_complex_step_safe_assembly():
     (dict(lag_realisation="pade"), "lag_realisation"),
     (dict(mu=float("nan")), "mu"),
     (dict(x_alpha="0.2"), "x_alpha"),
+    (dict(a_e=0.9), "a_e"),  # aft of the flap hinge c = 0.6
+    (dict(a_e=0.3, c=0.2), "a_e"),
+    (dict(mu=True), "mu"),
+    (dict(omega_beta=np.bool_(True)), "omega_beta"),
+    (dict(x_beta=1j), "x_beta"),
 ])
 def test_invalid_airfoil_rejected_naming_the_field(kwargs, key):
     with pytest.raises(ValueError, match=rf"invalid {key} ="):
@@ -150,6 +155,8 @@ def test_invalid_airfoil_rejected_naming_the_field(kwargs, key):
     (dict(body_gyration=0.0), "body_gyration"),
     (dict(body_mass_ratio=0.0), "body_mass_ratio"),
     (dict(tail_aerodynamics="vortex"), "tail_aerodynamics"),
+    (dict(body_mass_ratio=True), "body_mass_ratio"),
+    (dict(x_bar=None), "x_bar"),
 ])
 def test_invalid_aircraft_rejected_naming_the_field(kwargs, key):
     with pytest.raises(ValueError, match=rf"invalid {key} ="):
@@ -164,3 +171,15 @@ def test_unknown_field_rejected_naming_it():
 def test_with_routes_airfoil_fields_to_the_wing():
     ac = Aircraft().with_(a_e=-0.2, x_bar=4.5)
     assert ac.airfoil.a_e == -0.2 and ac.x_bar == 4.5
+
+
+def test_shear_centre_range_message_names_the_hinge():
+    with pytest.raises(ValueError, match=r"a_e = 0.9: must be in \(-1, c\) = \(-1, 0.6\)"):
+        Airfoil(a_e=0.9)
+    assert Airfoil(a_e=0.55).a_e == 0.55
+
+
+@pytest.mark.parametrize("U", [-1.0, float("nan"), float("inf")])
+def test_state_space_rejects_a_negative_or_non_finite_airspeed(U):
+    with pytest.raises(ValueError, match="invalid U ="):
+        Airfoil().state_space(U)

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from . import lqr
+from .models import check_airspeed, check_model
 from .stability import boundaries_table
 
 __all__ = [
@@ -121,7 +122,7 @@ def output_weights(model, Q=None) -> np.ndarray:
         those diagonal entries and leaves the rest at 1 (e.g. ``{"theta": Q_theta}``).
         A 1-D array is the diagonal; a 2-D array is used as it is.
     """
-    names = _output_names(model)
+    names = _output_names(check_model(model))
     if Q is None:
         return np.eye(len(names))
     if isinstance(Q, Mapping):
@@ -138,7 +139,7 @@ def output_weights(model, Q=None) -> np.ndarray:
 
 def initial_state(model, X0: Mapping[str, float]) -> np.ndarray:
     """State vector from ``{state name: value}``, all other states zero (units of the weighting)."""
-    names = model.coefficients().state_names
+    names = check_model(model).coefficients().state_names
     unknown = sorted(set(X0) - set(names))
     if unknown:
         raise ValueError(f"invalid X0 keys {unknown}: states are {list(names)}")
@@ -181,8 +182,16 @@ def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weightin
     -------
     LQRDesign
         Never raises for numerical trouble: a failed synthesis has NaN G/P/J and a status.
+
+    Raises
+    ------
+    TypeError
+        If ``model`` is not a model.
+    ValueError
+        If ``U_des`` is not a finite airspeed >= 0.
     """
-    cs = model.coefficients()
+    U_des = check_airspeed(U_des, "U_des")
+    cs = check_model(model).coefficients()
     S, w = _weighting_scale(model, weighting)
     A = cs.A(float(U_des))
     (Aw,) = _weighted(S, w, A)
@@ -211,8 +220,9 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str =
     workers : int
         Processes over the a_e axis (results identical to ``workers=1``).
     """
+    check_model(model)
     a_e = np.asarray(a_e, dtype=float)
-    U_des = np.asarray(U_des, dtype=float)
+    U_des = np.asarray(check_airspeed(U_des, "U_des"), dtype=float)
     if a_e.ndim != 1 or U_des.ndim != 1 or not a_e.size or not U_des.size:
         raise ValueError("a_e and U_des must be non-empty 1-D arrays")
     A0, A1, A2, B, C = weighted_coefficients(model, a_e, weighting)
@@ -231,7 +241,7 @@ def weighted_coefficients(model, a_e, weighting: str = "omega_h"):
     C : ndarray, shape (ny, n)
         The grids' raw material: ``A_w(U) = A0 + U A1 + U**2 A2`` for ``model.with_(a_e=a_e[i])``.
     """
-    S, w = _weighting_scale(model, weighting)
+    S, w = _weighting_scale(check_model(model), weighting)
     coeffs = [model.with_(a_e=float(x)).coefficients() for x in np.asarray(a_e, dtype=float)]
     A0, A1, A2 = _weighted(S, w, *(np.stack([getattr(c, k) for c in coeffs]) for k in ("A0", "A1", "A2")))
     B = np.stack([S[:, None] * c.B / w for c in coeffs])
@@ -246,7 +256,8 @@ def channel_zeros(model, U: float, output: str) -> lqr.ChannelZeros:
     output : str
         A state name of the model (e.g. ``"theta"``, ``"h"``, ``"alpha_e"``).
     """
-    cs = model.coefficients()
+    U = check_airspeed(U)
+    cs = check_model(model).coefficients()
     if output not in cs.state_names:
         raise ValueError(f"invalid output = {output!r}: must be one of {list(cs.state_names)}")
     c = np.eye(len(cs.state_names))[[cs.state_names.index(output)]]
@@ -263,9 +274,9 @@ def pole_zero_migration(model, U_values, outputs) -> pd.DataFrame:
         ``real [1/s]``, ``imag [1/s]``, ``verified`` (zeros checked by transfer-function
         evaluation and the zero dynamics; poles always True).
     """
-    cs = model.coefficients()
+    cs = check_model(model).coefficients()
     rows = []
-    for U in np.asarray(U_values, dtype=float):
+    for U in np.atleast_1d(check_airspeed(U_values, "U_values")):
         for lam in np.linalg.eigvals(cs.A(U)):
             rows.append((U, "pole", "", lam.real, lam.imag, True))
         for out in outputs:
@@ -290,6 +301,7 @@ def closed_loop_boundaries(models, labels, U_des: float, U_max: float, Q=None, R
     ``U_des [-]``, ``J [-]`` and ``lqr_status`` columns. Where the synthesis failed, the
     model's boundaries are not computed: its summary row has NaN speeds and the status.
     """
+    models = [check_model(m, f"models[{i}]") for i, m in enumerate(models)]
     designs = [lqr_design(m, U_des, Q, R, X0=X0, weighting=weighting) for m in models]
     good = [i for i, d in enumerate(designs) if d.ok]
     crossings, summary = boundaries_table([models[i] for i in good], [labels[i] for i in good], U_max,
@@ -313,9 +325,9 @@ def closed_loop_root_locus(model, G, U_values) -> pd.DataFrame:
     DataFrame
         Columns ``U [-]``, ``real [1/s]``, ``imag [1/s]``, one row per eigenvalue.
     """
-    cs = model.coefficients()
+    cs = check_model(model).coefficients()
     G = np.atleast_2d(np.asarray(G, dtype=float))
-    U = np.asarray(U_values, dtype=float)
+    U = np.asarray(check_airspeed(U_values, "U_values"), dtype=float)
     ev = np.linalg.eigvals(cs.A(U) + cs.B @ G)
     order = np.lexsort((ev.imag, ev.real), axis=-1)
     ev = np.take_along_axis(ev, order, axis=-1)
@@ -339,7 +351,7 @@ def design_law(model, design: Mapping, Q=None, R: float = 1.0, *, weighting: str
     law : LQRDesign
     """
     structure = {k: float(design[k]) for k in ("a_e", "x_bar") if k in design}
-    designed = model.with_(**structure)
+    designed = check_model(model).with_(**structure)
     weights = output_weights(designed, Q)
     if "Q_theta" in design:
         weights = weights.copy()

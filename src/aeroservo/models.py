@@ -33,6 +33,8 @@ __all__ = [
     "STIFFNESS_CONVENTIONS",
     "LAG_REALISATIONS",
     "TAIL_AERODYNAMICS",
+    "check_model",
+    "check_airspeed",
 ]
 
 #: ``"fixed_stiffness"``: K_alpha stays the reference section's as a_e moves (mass and stiffness
@@ -232,6 +234,51 @@ def _check_choice(key: str, value, choices) -> None:
     _check(value in choices, key, value, "one of " + ", ".join(map(repr, choices)))
 
 
+def _check_real(key: str, value) -> None:
+    """A finite real number; bools are rejected although Python counts them as integers."""
+    is_real = isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    _check(is_real and bool(np.isfinite(value)), key, value, "a finite real number")
+
+
+def check_model(model, argument: str = "model"):
+    """Return ``model`` if it is a model, else raise a TypeError naming the argument.
+
+    A model is an :class:`Airfoil`, an :class:`Aircraft`, or any object with their
+    ``coefficients()`` method and ``time_scale`` [rad/s] (e.g. a constructed test case).
+
+    Parameters
+    ----------
+    model : object
+        The value passed to a public function.
+    argument : str
+        The argument's name, for the message.
+    """
+    duck = callable(getattr(model, "coefficients", None)) and hasattr(model, "time_scale")
+    if not (isinstance(model, (Airfoil, Aircraft)) or duck):
+        raise TypeError(f"invalid {argument}: got {type(model).__name__}, must be an Airfoil or an Aircraft "
+                        "(or an object with their coefficients() and time_scale)")
+    return model
+
+
+def check_airspeed(U, argument: str = "U"):
+    """Return the airspeed(s) ``U`` [-] as float (array if given one), else raise ValueError.
+
+    Parameters
+    ----------
+    U : float or array_like
+        Nondimensional airspeed(s) ``U/(b omega_h)`` [-]; each must be finite and >= 0.
+    argument : str
+        The argument's name, for the message.
+    """
+    try:
+        values = np.asarray(U, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"invalid {argument} = {U!r}: must be a nondimensional airspeed, finite and >= 0") from None
+    bad = values[~(np.isfinite(values) & (values >= 0))]
+    _check(bad.size == 0, argument, float(bad[0]) if bad.size else U, "a finite nondimensional airspeed >= 0")
+    return values if values.ndim else float(values)
+
+
 @dataclass(frozen=True)
 class Airfoil:
     """Three-DOF typical section (plunge, pitch about the shear centre ``a_e``, irreversible flap).
@@ -291,11 +338,13 @@ class Airfoil:
             object.__setattr__(self, "a_e", self.a)
         for key in ("mu", "a", "c", "x_alpha", "r_alpha_sq", "x_beta", "r_beta_sq", "omega_h",
                     "omega_alpha", "omega_beta", "a_e", "actuator_damping"):
-            value = getattr(self, key)
-            _check(isinstance(value, numbers.Real) and bool(np.isfinite(value)), key, value, "a finite number")
+            _check_real(key, getattr(self, key))
         _check(self.mu > 0, "mu", self.mu, "> 0")
         for key in ("a", "c", "a_e"):
             _check(-1 < getattr(self, key) < 1, key, getattr(self, key), "in (-1, 1) semichords")
+        # the flap is the chord aft of its hinge: a shear centre behind it would sit on the flap
+        _check(self.a_e < self.c, "a_e", self.a_e,
+               f"in (-1, c) = (-1, {self.c:g}) semichords (shear centre ahead of the flap hinge c)")
         _check(-1 < self.a + self.x_alpha < 1, "x_alpha", self.x_alpha,
                f"such that the c.g. a + x_alpha lies in (-1, 1) (a = {self.a})")
         _check(self.r_alpha_sq > self.x_alpha**2, "r_alpha_sq", self.r_alpha_sq,
@@ -404,8 +453,7 @@ def _wing_surface(af: Airfoil, a_e, T) -> _Surface:
 
 
 def _state_space(coeffs: PolynomialStateSpace, U):
-    U = float(U)
-    _check(np.isfinite(U) and U >= 0, "U", U, "a finite nondimensional airspeed >= 0")
+    U = check_airspeed(float(U))
     return coeffs.A(U), coeffs.B.copy(), coeffs.C.copy()
 
 
@@ -448,8 +496,7 @@ class Aircraft:
     def __post_init__(self):
         _check(isinstance(self.airfoil, Airfoil), "airfoil", type(self.airfoil).__name__, "an Airfoil")
         for key in ("x_bar", "x_tail", "tail_ratio", "body_gyration", "body_mass_ratio"):
-            value = getattr(self, key)
-            _check(isinstance(value, numbers.Real) and bool(np.isfinite(value)), key, value, "a finite number")
+            _check_real(key, getattr(self, key))
         _check(self.x_bar > 1, "x_bar", self.x_bar, "> 1 (wing leading edge aft of the pivot)")
         _check(self.tail_ratio >= 0, "tail_ratio", self.tail_ratio, ">= 0")
         _check(self.x_tail - self.tail_ratio > self.x_bar + 1, "x_tail", self.x_tail,

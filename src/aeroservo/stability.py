@@ -17,6 +17,8 @@ import numpy as np
 import pandas as pd
 from scipy import linalg, optimize
 
+from .models import check_model
+
 __all__ = [
     "Crossing",
     "StabilityBoundaries",
@@ -215,7 +217,7 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     U_max = float(U_max)
     if not (np.isfinite(U_max) and U_max > 0):
         raise ValueError(f"invalid U_max = {U_max!r}: must be a finite airspeed > 0")
-    cs = model.coefficients()
+    cs = check_model(model).coefficients()
     A0 = cs.A0
     if gain is not None:
         G = np.atleast_2d(np.asarray(gain, dtype=float))
@@ -330,6 +332,7 @@ def boundaries_table(models, labels, U_max: float, gains=None):
         raise ValueError("models and labels must have the same length")
     rows, summary = [], []
     for i, (model, label) in enumerate(zip(models, labels)):
+        check_model(model, f"models[{i}]")
         gain = None if gains is None else gains[i]
         sb = stability_boundaries(model, U_max, gain=gain)
         for c in sb.crossings:
