@@ -183,3 +183,22 @@ def test_shear_centre_range_message_names_the_hinge():
 def test_state_space_rejects_a_negative_or_non_finite_airspeed(U):
     with pytest.raises(ValueError, match="invalid U ="):
         Airfoil().state_space(U)
+
+
+@pytest.mark.parametrize("model", [Airfoil(), Aircraft(tail_ratio=0.5)])
+def test_own_state_space_is_assembled_once_and_read_only(model, monkeypatch):
+    import aeroservo.models as models
+    from aeroservo.control import lqr_design
+
+    calls = []
+    assemble = models._assemble
+    monkeypatch.setattr(models, "_assemble", lambda *a, **k: calls.append(1) or assemble(*a, **k))
+    fresh = model.with_(a_e=-0.3)
+    lqr_design(fresh, 6.0, X0={"alpha_e": 0.1})
+    assert fresh.state_names and len(calls) == 1  # law, weighting, Q, X0 and the names share one
+    assert fresh.coefficients() is fresh.coefficients()
+    with pytest.raises(ValueError, match="read-only"):
+        fresh.coefficients().A0[0, 0] = 1.0
+    # another a_e is another model, never the cached one
+    np.testing.assert_array_equal(fresh.coefficients().A0, fresh.coefficients(a_e=-0.3).A0)
+    assert not np.array_equal(fresh.with_(a_e=-0.2).coefficients().A0, fresh.coefficients().A0)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numbers
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -70,6 +71,12 @@ class PolynomialStateSpace:
     C: np.ndarray
     state_names: tuple[str, ...]
     output_names: tuple[str, ...]
+
+    def read_only(self) -> "PolynomialStateSpace":
+        """This state space with its arrays made read-only, so that a shared copy cannot be changed."""
+        for matrix in (self.A0, self.A1, self.A2, self.B, self.C):
+            matrix.setflags(write=False)
+        return self
 
     def A(self, U):
         """System matrix at airspeed(s) ``U``; an array of speeds gives a stack (..., n, n)."""
@@ -398,8 +405,21 @@ class Airfoil:
         return _wing_mass(self, self.a_e if a_e is None else a_e)
 
     def coefficients(self, a_e=None) -> PolynomialStateSpace:
-        """State space as a polynomial in airspeed (``a_e`` may be complex for complex-step)."""
-        a_e = self.a_e if a_e is None else a_e
+        """State space as a polynomial in airspeed (``a_e`` may be complex for complex-step).
+
+        Without arguments the model's own state space, assembled once and shared (read-only).
+        """
+        if a_e is None:
+            return self._own_coefficients
+        return self._assembled(a_e)
+
+    @cached_property
+    def _own_coefficients(self) -> PolynomialStateSpace:
+        # cached_property writes to the instance __dict__, which a frozen dataclass allows;
+        # replace() builds a new instance, so a changed model never sees a stale cache
+        return self._assembled(self.a_e).read_only()
+
+    def _assembled(self, a_e) -> PolynomialStateSpace:
         wing = _wing_surface(self, a_e, np.eye(3))
         K = np.diag([self.omega_h**2, 0.0, 0.0]).astype(np.result_type(a_e, float))
         K[1, 1] = _pitch_stiffness(self, a_e)
@@ -544,10 +564,20 @@ class Aircraft:
         return M
 
     def coefficients(self, a_e=None, x_bar=None) -> PolynomialStateSpace:
-        """State space as a polynomial in airspeed (``a_e``, ``x_bar`` may be complex)."""
+        """State space as a polynomial in airspeed (``a_e``, ``x_bar`` may be complex).
+
+        Without arguments the model's own state space, assembled once and shared (read-only).
+        """
+        if a_e is None and x_bar is None:
+            return self._own_coefficients
+        return self._assembled(self.a_e if a_e is None else a_e, self.x_bar if x_bar is None else x_bar)
+
+    @cached_property
+    def _own_coefficients(self) -> PolynomialStateSpace:
+        return self._assembled(self.a_e, self.x_bar).read_only()  # see Airfoil._own_coefficients
+
+    def _assembled(self, a_e, x_bar) -> PolynomialStateSpace:
         af = self.airfoil
-        a_e = self.a_e if a_e is None else a_e
-        x_bar = self.x_bar if x_bar is None else x_bar
         surfaces = [_wing_surface(af, a_e, self._wing_map(a_e, x_bar))]
         if self.tail_ratio > 0:
             Tt = np.zeros((2, 4))
