@@ -99,7 +99,8 @@ figures:
     caption: >
       Open-loop boundaries of the section and the closed-loop boundaries with, for each a_e, the
       LQR law designed at U_des = 6 held fixed while the airspeed varies (first image); the same
-      for laws designed at 5.5 and 6.5 (second and third).
+      for laws designed at 5.5 and 6.5 (second and third). Dotted, and in the lower panel as a
+      difference: the exact-Theodorsen open-loop flutter speed, the error of the Jones approximation alone.
     paper: >
       Over some range of a_e the laws raise the upper end of the stable speed range, but near
       a_e = 0 the controlled section diverges below its open-loop divergence speed although J is
@@ -107,11 +108,11 @@ figures:
       sufficient measure for integrated design.
     claims: [fig06_envelope_extended, fig06_cl_divergence_below_ol, fig06_stable_at_design_speed,
              fig06_other_design_speeds, fig06_forward_little_benefit]
-    rules: [airfoil_open_loop_boundaries, airfoil_closed_loop_boundaries, fig06, fig06_paper]
+    rules: [airfoil_open_loop_boundaries, airfoil_closed_loop_boundaries, airfoil_exact_flutter, fig06, fig06_paper]
     src: [aeroservo.control.closed_loop_boundaries, aeroservo.control.lqr_design, aeroservo.stability.boundaries_table,
-          aeroservo.plots.envelope_plot]
+          aeroservo.flutter.exact_flutter_table, aeroservo.plots.envelope_plot]
     data: [results/data/fig06_open_loop_boundaries.csv, results/data/fig06_closed_loop_udes6.0_boundaries.csv,
-           results/data/fig06_closed_loop_udes6.0_crossings.csv]
+           results/data/fig06_closed_loop_udes6.0_crossings.csv, results/data/fig06_exact_flutter.csv]
     not_built: the closed-loop boundary rules did not run
 
   - id: fig07

@@ -37,6 +37,7 @@ verify_csv = "results/verify/report.csv"
 weighting_csv = "results/data/lqr_weighting_study.csv"
 sweep_csv = "results/data/assumption_sweep.csv"
 sweep_png = "results/figures/assumption_sweep.png"
+exact_flutter_csv = "results/data/fig06_exact_flutter.csv"
 figure_files = []
 config = {}
 provenance = {}
@@ -115,6 +116,25 @@ display(HTML(table(pd.DataFrame(rows, columns=["item", "value"]))))
 # ## Figures
 
 # %%
+EXACT_FLUTTER = pd.read_csv(exact_flutter_csv)
+
+
+def jones_error_paragraph(exact: pd.DataFrame) -> str:
+    """Fig. 6: how far the Jones approximation alone moves the open-loop flutter speed."""
+    both = exact[exact["status"] == "ok"]
+    head = ("<p><b>The rational approximation's own error.</b> The models replace Theodorsen's C(k) by "
+            "R. T. Jones' two-lag fit; the dotted curve is the exact-Theodorsen flutter speed (k-method, "
+            "flap held) and the lower panel the Jones model's minus it "
+            "(<code>results/data/fig06_exact_flutter.csv</code>). ")
+    if both.empty:
+        return head + "No a_e has flutter in both below the plotted range.</p>"
+    worst = both.loc[both["difference [-]"].abs().idxmax()]
+    size = abs(worst["difference [-]"])
+    return head + (f"Where both flutter ({len(both)} of {len(exact)} a_e values), the largest |difference| is "
+                   f"{size:.3f} at a_e = {worst['a_e [-]']:g} ({size / worst['U_flutter_exact [-]']:.1%}): "
+                   "a gap to the paper's open-loop curve larger than this is not the approximation's.</p>")
+
+
 for fig in FIGURES:
     number = int(fig["id"][3:])
     built = [p for p in fig["images"] if str(Path(p)) in BUILT]
@@ -129,6 +149,8 @@ for fig in FIGURES:
         parts.append(f'<p class="missing">Not built: {esc(fig.get("not_built", "no PNG was built"))}.</p>')
     parts.append(f'<p><b>The project\'s figure.</b> {esc(fig["caption"])}</p>')
     parts.append(f'<p><b>What the paper says.</b> {esc(fig["paper"])}</p>')
+    if fig["id"] == "fig06":
+        parts.append(jones_error_paragraph(EXACT_FLUTTER))
     rows = CLAIMS[CLAIMS["id"].isin(fig["claims"])]
     if len(rows):
         parts.append("<p><b>The paper's statements, checked.</b></p>")

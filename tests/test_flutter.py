@@ -1,5 +1,6 @@
 """Tests of the exact-Theodorsen flutter oracle (aeroservo.flutter)."""
 import numpy as np
+import pandas as pd
 import pytest
 from scipy import optimize, special
 
@@ -10,8 +11,11 @@ from aeroservo.flutter import (
     aerodynamic_matrix,
     exact_flutter,
     exact_flutter_speeds,
+    exact_flutter_table,
     flutter_matrix,
+    kmethod_sweep,
 )
+from aeroservo.stability import boundaries_table
 
 # Hodges & Pierce's section (Introduction to Structural Dynamics and Aeroelasticity, ch. 5):
 # mu = 20, a = -1/5, c.g. at e = -1/10 (x_alpha = 0.1), r^2 = 6/25, omega_h/omega_theta = 2/5.
@@ -24,11 +28,17 @@ HP = Airfoil(mu=20.0, a=-0.2, c=0.9, x_alpha=0.1, r_alpha_sq=0.24, x_beta=0.0, r
 # The paper's airfoil (Edwards / Karpel), model.md §7
 # ------------------------------------------------------------------------------------------
 
+#: Exact-Theodorsen flutter of the paper's section at a_e = -0.4, flap held (paper/model.md
+#: section 7; with the flap free, 6.03, the published 301.5 m/s at b = 1 m, omega_h = 50 rad/s).
+EDWARDS_HELD_FLUTTER = 6.06
+EDWARDS_HELD_REL = 3e-3
+
+
 def test_default_airfoil_flap_held():
     af = Airfoil(a_e=-0.4)
     r = exact_flutter(af, flap="held")
     assert isinstance(r, ExactFlutterResult)
-    assert r.speed == pytest.approx(6.06, rel=3e-3)
+    assert r.speed == pytest.approx(EDWARDS_HELD_FLUTTER, rel=EDWARDS_HELD_REL)
     assert r.frequency / af.omega_h == pytest.approx(1.41, abs=0.03)
     assert r.reduced_frequency == pytest.approx(r.frequency / (r.speed * af.omega_h), rel=1e-12)
     assert r.residual <= 1e-8
@@ -250,3 +260,55 @@ def test_state_space_model_equals_its_frequency_domain_twin(a_e):
     # the neutral pole oscillates at the twin's flutter frequency
     neutral = ev[np.argmin(np.abs(ev.real) + np.abs(np.abs(ev.imag) - twin.frequency))]
     assert abs(neutral.real) < 1e-6 and abs(abs(neutral.imag) - twin.frequency) < 1e-6 * twin.frequency
+
+
+# ------------------------------------------------------------------------------------------
+# The Jones approximation's own error over a_e (Fig. 6 data) and the k-method sweep
+# ------------------------------------------------------------------------------------------
+
+def _jones_summary(a_e, U_max):
+    return boundaries_table([Airfoil(a_e=x) for x in a_e], [{"a_e [-]": x} for x in a_e], U_max)[1]
+
+
+def test_exact_flutter_table_against_the_textbook_value_and_the_oracle():
+    a_e = [-0.4, -0.2, 0.1]
+    table = exact_flutter_table(Airfoil(), _jones_summary(a_e, 15.0), 15.0)
+    assert list(table.columns) == ["a_e [-]", "U_flutter_exact [-]", "omega_flutter_exact/omega_h [-]",
+                                   "U_flutter_jones [-]", "difference [-]", "status"]
+    row = table.set_index("a_e [-]").loc[-0.4]
+    assert row["U_flutter_exact [-]"] == pytest.approx(EDWARDS_HELD_FLUTTER, rel=EDWARDS_HELD_REL)
+    assert row["U_flutter_exact [-]"] == exact_flutter(Airfoil(a_e=-0.4), 15.0).speed
+    assert row["U_flutter_jones [-]"] == pytest.approx(6.0068, abs=1e-4)  # the Fig. 6 open-loop curve
+    assert row["difference [-]"] == row["U_flutter_jones [-]"] - row["U_flutter_exact [-]"]
+    assert row["status"] == "ok" and abs(row["difference [-]"]) < 0.01 * row["U_flutter_exact [-]"]
+    # a_e = +0.1: exact flutter at 20.56 (above), so neither flutters below 15
+    far = table.set_index("a_e [-]").loc[0.1]
+    assert far["status"] == "no_flutter" and np.isnan(far["difference [-]"])
+    assert far["U_flutter_exact [-]"] == np.inf
+
+
+def test_exact_flutter_table_statuses_and_bad_input():
+    jones = pd.DataFrame({"a_e [-]": [-0.4, -0.4], "U_flutter [-]": [np.inf, 6.0]})
+    table = exact_flutter_table(Airfoil(), jones, 5.0)  # the oracle finds no flutter below 5
+    assert list(table["status"]) == ["no_flutter", "no_exact_flutter"]
+    assert table["difference [-]"].isna().all()
+    with pytest.raises(ValueError, match=r"missing columns \['U_flutter \[-\]'\]"):
+        exact_flutter_table(Airfoil(), jones.drop(columns="U_flutter [-]"), 15.0)
+    with pytest.raises(ValueError, match="flap"):
+        exact_flutter_table(Airfoil(), jones, 15.0, flap="locked")
+
+
+def test_kmethod_sweep_is_the_oracles_sweep_and_brackets_its_flutter_point():
+    af = Airfoil(a_e=-0.4)
+    k, Z = kmethod_sweep(af, n_k=400)
+    assert k.shape == (400,) and Z.shape == (400, 2) and np.all(np.diff(k) > 0)
+    r = exact_flutter(af)
+    branches = r.branches
+    np.testing.assert_array_equal(branches["Z_real"].to_numpy().reshape(400, 2), Z.real)
+    # g = Im Z / Re Z changes sign on the flutter branch between the two k that bracket k_F
+    g = Z.imag / Z.real
+    j = np.searchsorted(k, r.reduced_frequency)
+    branch = int(r.crossings.iloc[0]["branch"])
+    assert g[j - 1, branch] * g[j, branch] < 0
+    with pytest.raises(ValueError, match="k range"):
+        kmethod_sweep(af, k_min=3.0, k_max=0.02)

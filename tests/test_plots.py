@@ -50,3 +50,16 @@ def test_pole_zero_plot_draws_unverified_zeros_hollow():
     fig = plots.pole_zero_plot(data, time_scale=50.0)
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert "unverified h" in labels
+
+
+def test_envelope_plot_draws_the_exact_flutter_speed_and_its_difference():
+    summary = pd.DataFrame({"a_e [-]": [-0.4, -0.2], "U_divergence [-]": [14.1, 8.2], "U_flutter [-]": [6.0, 7.2]})
+    exact = pd.DataFrame({"a_e [-]": [-0.4, -0.2], "U_flutter_exact [-]": [6.06, 7.3],
+                          "U_flutter_jones [-]": [6.0, 7.2], "difference [-]": [-0.06, -0.1], "status": "ok"})
+    plain = plots.envelope_plot([("open loop", summary, None, "-")])
+    assert len(plain.axes) == 1
+    fig = plots.envelope_plot([("open loop", summary, None, "-")], exact=exact)
+    assert len(fig.axes) == 2
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any("exact Theodorsen" in s for s in labels)
+    np.testing.assert_array_equal(fig.axes[1].lines[0].get_ydata(), [-0.06, -0.1])

@@ -94,7 +94,8 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(tmp_path):
         "schematic.py": {"fig01", "verify_data", "report"},
         "tailoring.py": tailoring_products,
         "claims.py": {"claims", "report"},
-        "flutter.py": set(),  # the oracle is used by tests only
+        # the oracle's table beside Fig. 6's open-loop curves
+        "flutter.py": {"airfoil_exact_flutter", "fig06", "fig06_paper", "verify_data", "report"},
     }
     for module, expected in cases.items():
         path = project / "src" / "aeroservo" / module

@@ -74,6 +74,8 @@ __all__ = [
     "kmethod_sweep",
     "exact_flutter_speeds",
     "exact_flutter",
+    "EXACT_FLUTTER_STATUSES",
+    "exact_flutter_table",
 ]
 
 #: ``"held"``: beta = 0 (two DOF; the open loop of the irreversible, actuated flap);
@@ -522,3 +524,71 @@ def exact_flutter(airfoil, U_max: float = 20.0, flap: str = "held", *, k_min: fl
         )
     kf = w / (U * sec.omega_h)
     return ExactFlutterResult(U, w, kf, method, branches, res, flap, cross)
+
+
+#: Status of a row of :func:`exact_flutter_table`: ``"ok"`` (both models flutter below U_max),
+#: ``"no_exact_flutter"`` / ``"no_jones_flutter"`` (only the other one does), ``"no_flutter"``
+#: (neither does), ``"oracle_not_singular"`` (the oracle's point failed its determinant check).
+EXACT_FLUTTER_STATUSES = ("ok", "no_exact_flutter", "no_jones_flutter", "no_flutter", "oracle_not_singular")
+
+_JONES_COLUMNS = ("a_e [-]", "U_flutter [-]")
+
+
+def _exact_flutter_row(airfoil, U_jones: float, U_max: float, flap: str) -> dict:
+    """One row of :func:`exact_flutter_table` for a section whose Jones-model onset is ``U_jones``."""
+    try:
+        exact = exact_flutter(airfoil, U_max, flap)
+    except RuntimeError:
+        U_exact, omega, status = np.nan, np.nan, "oracle_not_singular"
+    else:
+        U_exact, omega = exact.speed, exact.frequency / float(airfoil.omega_h)
+        has_exact, has_jones = np.isfinite(U_exact), np.isfinite(U_jones)
+        status = {(True, True): "ok", (False, True): "no_exact_flutter",
+                  (True, False): "no_jones_flutter", (False, False): "no_flutter"}[(has_exact, has_jones)]
+    return {
+        "a_e [-]": float(airfoil.a_e),
+        "U_flutter_exact [-]": U_exact,
+        "omega_flutter_exact/omega_h [-]": omega,
+        "U_flutter_jones [-]": U_jones,
+        "difference [-]": U_jones - U_exact if status == "ok" else np.nan,
+        "status": status,
+    }
+
+
+def exact_flutter_table(airfoil, jones: pd.DataFrame, U_max: float, flap: str = "held") -> pd.DataFrame:
+    """Exact-Theodorsen flutter speed beside the Jones-lag model's, at every a_e of a table.
+
+    The state-space models replace C(k) by R. T. Jones' two-lag approximation; this table
+    shows how much that alone moves the open-loop flutter speed (paper/model.md, section 7).
+    The irreversible flap of the models is not moved by the air, so the flap-held oracle is
+    the model's exact-aerodynamics counterpart.
+
+    Parameters
+    ----------
+    airfoil : aeroservo.Airfoil
+        The section; its ``a_e`` is replaced by each row's.
+    jones : pandas.DataFrame
+        ``a_e [-]`` and ``U_flutter [-]``, the Jones model's first flutter onset ``U/(b omega_h)``
+        (inf when none below ``U_max``), e.g. the summary of
+        :func:`aeroservo.stability.boundaries_table`.
+    U_max : float
+        Largest airspeed ``U/(b omega_h)`` searched by the oracle [-]; the same as the Jones table's.
+    flap : {"held", "free"}
+        Flap condition of the oracle.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per row of ``jones``: ``a_e [-]``, ``U_flutter_exact [-]``,
+        ``omega_flutter_exact/omega_h [-]`` (inf / NaN without flutter), ``U_flutter_jones [-]``,
+        ``difference [-]`` (Jones minus exact; NaN unless both flutter) and ``status`` (one of
+        :data:`EXACT_FLUTTER_STATUSES`).
+    """
+    missing = [c for c in _JONES_COLUMNS if c not in jones.columns]
+    if missing:
+        raise ValueError(f"invalid jones table: missing columns {missing}; needs {list(_JONES_COLUMNS)}")
+    _check_flap(flap)
+    rows = [_exact_flutter_row(airfoil.with_(a_e=float(a_e)), float(U), U_max, flap)
+            for a_e, U in zip(jones["a_e [-]"], jones["U_flutter [-]"])]
+    return pd.DataFrame(rows, columns=["a_e [-]", "U_flutter_exact [-]", "omega_flutter_exact/omega_h [-]",
+                                       "U_flutter_jones [-]", "difference [-]", "status"])

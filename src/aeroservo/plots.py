@@ -86,7 +86,8 @@ def boundaries_plot(summary: pd.DataFrame, crossings: pd.DataFrame | None = None
     return fig
 
 
-def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, title: str | None = None) -> Figure:
+def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, title: str | None = None,
+                  exact: pd.DataFrame | None = None) -> Figure:
     """Flutter and divergence boundaries of several variants (e.g. open and closed loop) on one axis.
 
     Parameters
@@ -94,9 +95,20 @@ def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, tit
     series : sequence of (label, summary, crossings, linestyle)
         ``summary``/``crossings`` as in :func:`boundaries_plot`; every crossing is marked
         (onset filled, recovery open), the first onsets joined by lines.
+    x : str
+        Column of the horizontal axis (shear-centre position ``a_e [-]``).
+    U_max : float, optional
+        Upper limit of the airspeed axis ``U/(b omega_h)`` [-].
+    title : str, optional
+    exact : DataFrame, optional
+        :func:`aeroservo.flutter.exact_flutter_table`: its exact-Theodorsen flutter speed is
+        drawn beside the curves, and its ``difference [-]`` (Jones minus exact) in a panel below.
     """
-    fig = Figure(figsize=(6.4, 4.6), layout="constrained")
-    ax = fig.subplots()
+    fig = Figure(figsize=(6.4, 4.6 if exact is None else 5.8), layout="constrained")
+    if exact is None:
+        ax = fig.subplots()
+    else:
+        ax, ax_diff = fig.subplots(2, 1, sharex=True, height_ratios=[3, 1])
     for label, summary, crossings, style in series:
         for kind in ("flutter", "divergence"):
             colour = _KIND_COLOUR[kind]
@@ -109,15 +121,27 @@ def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, tit
             if len(failed):
                 ax.scatter(failed[x], np.zeros(len(failed)), marker="x", color="k", clip_on=False, zorder=4,
                            label=f"{label}: no usable law ({len(failed)})")
-    ax.set_xlabel(r"shear-centre position $a_e$ [semichords]")
     ax.set_ylabel(r"$\bar U = U/(b\,\omega_h)$")
     if U_max is not None:
         ax.set_ylim(0, U_max)
     ax.grid(alpha=0.3)
+    if exact is not None:
+        ax.plot(exact[x], _finite(exact["U_flutter_exact [-]"]), ls=":", color="k", lw=1.2,
+                label="open loop, exact Theodorsen (flap held): flutter")
+        _difference_panel(ax_diff, exact, x)
     _marker_legend(ax)
+    (ax if exact is None else ax_diff).set_xlabel(r"shear-centre position $a_e$ [semichords]")
     if title:
         ax.set_title(title)
     return fig
+
+
+def _difference_panel(ax, exact: pd.DataFrame, x: str) -> None:
+    """Jones-model minus exact-Theodorsen open-loop flutter speed against ``x``."""
+    ax.plot(exact[x], exact["difference [-]"], color="k", lw=1.2, marker=".", ms=3)
+    ax.axhline(0.0, color="grey", lw=0.6)
+    ax.set_ylabel(r"$\Delta\bar U_F$ (Jones $-$ exact)", fontsize=8)
+    ax.grid(alpha=0.3)
 
 
 def cost_contour_plot(cost: pd.DataFrame, boundaries: pd.DataFrame | None = None, *, levels: int = 24,

@@ -45,6 +45,7 @@ rule fig06:
         open_boundaries="{root}/data/fig06_open_loop_boundaries.csv",
         closed_crossings="{root}/data/fig06_closed_loop_udes{udes}_crossings.csv",
         closed_boundaries="{root}/data/fig06_closed_loop_udes{udes}_boundaries.csv",
+        exact_flutter="{root}/data/fig06_exact_flutter.csv",
     output:
         png="{root}/figures/fig06_udes{udes}.png",
         pdf="{root}/figures/fig06_udes{udes}.pdf",

@@ -1,4 +1,5 @@
-# Open-loop stability boundaries (no control): Fig. 2 (aircraft) and the open-loop half of Fig. 6.
+# Open-loop stability boundaries (no control): Fig. 2 (aircraft) and the open-loop half of Fig. 6,
+# with the exact-Theodorsen flutter speed beside the Jones model's (the approximation's own error).
 
 
 rule aircraft_open_loop_boundaries:
@@ -36,3 +37,23 @@ rule airfoil_open_loop_boundaries:
         "{root}/logs/airfoil_open_loop_boundaries.log",
     script:
         "../scripts/open_loop_boundaries.py"
+
+
+rule airfoil_exact_flutter:
+    input:
+        script_inputs("flutter", "cases"),
+        open_boundaries="{root}/data/fig06_open_loop_boundaries.csv",
+    output:
+        "{root}/data/fig06_exact_flutter.csv",
+    params:
+        U_max=cfg("open_loop", "airfoil", "U_max"),
+        airfoil=cfg("airfoil"),
+        assumptions=cfg("assumptions"),
+    conda:
+        ENV
+    log:
+        "{root}/logs/airfoil_exact_flutter.log",
+    benchmark:
+        "{root}/benchmarks/airfoil_exact_flutter.tsv"
+    script:
+        "../scripts/exact_flutter.py"

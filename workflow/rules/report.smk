@@ -38,6 +38,7 @@ rule report:
         weighting="results/data/lqr_weighting_study.csv",
         sweep="results/data/assumption_sweep.csv",
         sweep_png="results/figures/assumption_sweep.png",
+        exact_flutter="results/data/fig06_exact_flutter.csv",
         lock="environment.lock",
         images=REPORT_FIGURES,
     output:

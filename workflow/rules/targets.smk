@@ -29,6 +29,7 @@ DATA_TARGETS = [
         "fig05_open_loop_boundaries",
         "fig06_open_loop_crossings",
         "fig06_open_loop_boundaries",
+        "fig06_exact_flutter",
         "fig07_airfoil_history",
         "fig08_poles_zeros",
         "fig09_root_locus",

@@ -12,6 +12,6 @@ series = [
     (rf"closed loop ($\bar U_{{des}}$ = {U_des})", pd.read_csv(inp.closed_boundaries),
      pd.read_csv(inp.closed_crossings), "--"),
 ]
-fig = envelope_plot(series, U_max=snakemake.params.U_max,  # noqa: F821
+fig = envelope_plot(series, U_max=snakemake.params.U_max, exact=pd.read_csv(inp.exact_flutter),  # noqa: F821
                     title=rf"{snakemake.params.title}, LQR law designed at $\bar U_{{des}}$ = {U_des}")  # noqa: F821
 adapter.save_figure(fig, snakemake.output.png, snakemake.output.pdf)  # noqa: F821

@@ -22,6 +22,7 @@ parameters = {
     "weighting_csv": inp.weighting,
     "sweep_csv": inp.sweep,
     "sweep_png": inp.sweep_png,
+    "exact_flutter_csv": inp.exact_flutter,
     "figure_files": list(inp.images),
     "config": dict(snakemake.params.config),  # noqa: F821
     "provenance": {**adapter.git_state(), "lock_file": inp.lock, "lock_sha256": adapter.file_sha256(inp.lock)},
