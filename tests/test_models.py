@@ -139,6 +139,7 @@ def test_complex_step_safe_assembly():
     (dict(x_alpha="0.2"), "x_alpha"),
     (dict(a_e=0.9), "a_e"),  # aft of the flap hinge c = 0.6
     (dict(a_e=0.3, c=0.2), "a_e"),
+    (dict(a=0.7, x_alpha=0.1), "a_e"),  # a_e defaults to a, aft of the hinge
     (dict(mu=True), "mu"),
     (dict(omega_beta=np.bool_(True)), "omega_beta"),
     (dict(x_beta=1j), "x_beta"),

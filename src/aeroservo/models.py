@@ -341,7 +341,8 @@ class Airfoil:
     wagner: WagnerApproximation = field(default=JONES_WAGNER)
 
     def __post_init__(self):
-        if self.a_e is None:
+        a_e_from_a = self.a_e is None
+        if a_e_from_a:
             object.__setattr__(self, "a_e", self.a)
         for key in ("mu", "a", "c", "x_alpha", "r_alpha_sq", "x_beta", "r_beta_sq", "omega_h",
                     "omega_alpha", "omega_beta", "a_e", "actuator_damping"):
@@ -351,7 +352,8 @@ class Airfoil:
             _check(-1 < getattr(self, key) < 1, key, getattr(self, key), "in (-1, 1) semichords")
         # the flap is the chord aft of its hinge: a shear centre behind it would sit on the flap
         _check(self.a_e < self.c, "a_e", self.a_e,
-               f"in (-1, c) = (-1, {self.c:g}) semichords (shear centre ahead of the flap hinge c)")
+               f"in (-1, c) = (-1, {self.c:g}) semichords (shear centre ahead of the flap hinge c)"
+               + ("; a_e defaults to a" if a_e_from_a else ""))
         _check(-1 < self.a + self.x_alpha < 1, "x_alpha", self.x_alpha,
                f"such that the c.g. a + x_alpha lies in (-1, 1) (a = {self.a})")
         _check(self.r_alpha_sq > self.x_alpha**2, "r_alpha_sq", self.r_alpha_sq,

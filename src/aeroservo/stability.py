@@ -231,7 +231,6 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     def A_of_U(U):
         return A0 + U * A1 + U * U * A2
 
-
     candidates = []
     for U in _quadratic_real_roots(A0, A1, A2, U_max):
         candidates.append((U, "divergence"))
