@@ -137,6 +137,12 @@ def test_complex_step_safe_assembly():
     (dict(lag_realisation="pade"), "lag_realisation"),
     (dict(mu=float("nan")), "mu"),
     (dict(x_alpha="0.2"), "x_alpha"),
+    (dict(a_e=0.9), "a_e"),  # aft of the flap hinge c = 0.6
+    (dict(a_e=0.3, c=0.2), "a_e"),
+    (dict(a=0.7, x_alpha=0.1), "a_e"),  # a_e defaults to a, aft of the hinge
+    (dict(mu=True), "mu"),
+    (dict(omega_beta=np.bool_(True)), "omega_beta"),
+    (dict(x_beta=1j), "x_beta"),
 ])
 def test_invalid_airfoil_rejected_naming_the_field(kwargs, key):
     with pytest.raises(ValueError, match=rf"invalid {key} ="):
@@ -150,6 +156,8 @@ def test_invalid_airfoil_rejected_naming_the_field(kwargs, key):
     (dict(body_gyration=0.0), "body_gyration"),
     (dict(body_mass_ratio=0.0), "body_mass_ratio"),
     (dict(tail_aerodynamics="vortex"), "tail_aerodynamics"),
+    (dict(body_mass_ratio=True), "body_mass_ratio"),
+    (dict(x_bar=None), "x_bar"),
 ])
 def test_invalid_aircraft_rejected_naming_the_field(kwargs, key):
     with pytest.raises(ValueError, match=rf"invalid {key} ="):
@@ -164,3 +172,34 @@ def test_unknown_field_rejected_naming_it():
 def test_with_routes_airfoil_fields_to_the_wing():
     ac = Aircraft().with_(a_e=-0.2, x_bar=4.5)
     assert ac.airfoil.a_e == -0.2 and ac.x_bar == 4.5
+
+
+def test_shear_centre_range_message_names_the_hinge():
+    with pytest.raises(ValueError, match=r"a_e = 0.9: must be in \(-1, c\) = \(-1, 0.6\)"):
+        Airfoil(a_e=0.9)
+    assert Airfoil(a_e=0.55).a_e == 0.55
+
+
+@pytest.mark.parametrize("U", [-1.0, float("nan"), float("inf")])
+def test_state_space_rejects_a_negative_or_non_finite_airspeed(U):
+    with pytest.raises(ValueError, match="invalid U ="):
+        Airfoil().state_space(U)
+
+
+@pytest.mark.parametrize("model", [Airfoil(), Aircraft(tail_ratio=0.5)])
+def test_own_state_space_is_assembled_once_and_read_only(model, monkeypatch):
+    import aeroservo.models as models
+    from aeroservo.control import lqr_design
+
+    calls = []
+    assemble = models._assemble
+    monkeypatch.setattr(models, "_assemble", lambda *a, **k: calls.append(1) or assemble(*a, **k))
+    fresh = model.with_(a_e=-0.3)
+    lqr_design(fresh, 6.0, X0={"alpha_e": 0.1})
+    assert fresh.state_names and len(calls) == 1  # law, weighting, Q, X0 and the names share one
+    assert fresh.coefficients() is fresh.coefficients()
+    with pytest.raises(ValueError, match="read-only"):
+        fresh.coefficients().A0[0, 0] = 1.0
+    # another a_e is another model, never the cached one
+    np.testing.assert_array_equal(fresh.coefficients().A0, fresh.coefficients(a_e=-0.3).A0)
+    assert not np.array_equal(fresh.with_(a_e=-0.2).coefficients().A0, fresh.coefficients().A0)

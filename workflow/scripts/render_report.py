@@ -23,6 +23,7 @@ parameters = {
     "sweep_csv": inp.sweep,
     "sweep_png": inp.sweep_png,
     "model_md": inp.model,
+    "exact_flutter_csv": inp.exact_flutter,
     "figure_files": list(inp.images),
     "config": dict(snakemake.params.config),  # noqa: F821
     "provenance": {**adapter.git_state(), "lock_file": inp.lock, "lock_sha256": adapter.file_sha256(inp.lock)},
