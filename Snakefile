@@ -1,18 +1,31 @@
 # aeroservo: rebuilds every figure of Zeiler & Weisshaar (1988) from the functions in src/.
-# This file validates the configuration and includes the pipeline's stages; the one rule here
+# This file reads the configuration strictly and includes the pipeline's stages; the one rule here
 # is the default target, because Snakemake ignores a default target defined in an included
 # file (snakemake/snakemake#2773). Its inputs are listed in workflow/rules/targets.smk.
-from snakemake.utils import min_version, validate
+import os
+import sys
+
+from snakemake.utils import min_version
 
 min_version("9.0")
+sys.path.insert(0, f"{workflow.basedir}/workflow/scripts")
+from config_checks import ConfigError, load_yaml  # noqa: E402
+
+CONFIG_FILE = "workflow/config/config.yaml"
+# Snakemake's own reader takes a duplicate key silently and names no line: read every config
+# file strictly first (the values used are still Snakemake's, merged with --config).
+try:
+    for _path in [CONFIG_FILE, *workflow.config_settings.configfiles]:
+        if os.path.exists(_path):
+            load_yaml(_path, "the pipeline's configuration")
+except ConfigError as error:
+    raise WorkflowError(str(error)) from None
 
 
-configfile: "workflow/config/config.yaml"
+configfile: CONFIG_FILE
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
-
-
+# the values are validated in common.smk, with every study's (config_checks.check_config)
 include: "workflow/rules/common.smk"
 include: "workflow/rules/control.smk"
 include: "workflow/rules/targets.smk"

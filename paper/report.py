@@ -20,8 +20,9 @@
 # paper's quantitative statements about it with the project's value and a verdict, and where the
 # figure comes from (Snakemake rules, `src/aeroservo` functions, data files). Then the evidence
 # for the LQR weighting convention, how far each unstated assumption moves the key results, the
-# configuration of this build, and at the end the reconstruction's assumptions and the check of
-# this build's data against the committed references.
+# configuration of this build, and at the end the model's equations with the functions that
+# compute them, the reconstruction's assumptions and the check of this build's data against the
+# committed references. The model is derived in `paper/model.md` in the repository.
 #
 # Verdicts: **reproduced** (holds within the tolerance stated in `aeroservo.claims`),
 # **qualitatively** (the feature is there, its size or place is not), **not** (absent or
@@ -37,6 +38,8 @@ verify_csv = "results/verify/report.csv"
 weighting_csv = "results/data/lqr_weighting_study.csv"
 sweep_csv = "results/data/assumption_sweep.csv"
 sweep_png = "results/figures/assumption_sweep.png"
+model_md = "paper/model.md"
+exact_flutter_csv = "results/data/fig06_exact_flutter.csv"
 rulegraph_png = "results/dag/rulegraph.png"
 figure_files = []
 config = {}
@@ -116,6 +119,25 @@ display(HTML(table(pd.DataFrame(rows, columns=["item", "value"]))))
 # ## Figures
 
 # %%
+EXACT_FLUTTER = pd.read_csv(exact_flutter_csv)
+
+
+def jones_error_paragraph(exact: pd.DataFrame) -> str:
+    """Fig. 6: how far the Jones approximation alone moves the open-loop flutter speed."""
+    both = exact[exact["status"] == "ok"]
+    head = ("<p><b>The rational approximation's own error.</b> The models replace Theodorsen's C(k) by "
+            "R. T. Jones' two-lag fit; the dotted curve is the exact-Theodorsen flutter speed (k-method, "
+            "flap held) and the lower panel the Jones model's minus it "
+            "(<code>results/data/fig06_exact_flutter.csv</code>). ")
+    if both.empty:
+        return head + "No a_e has flutter in both below the plotted range.</p>"
+    worst = both.loc[both["difference [-]"].abs().idxmax()]
+    size = abs(worst["difference [-]"])
+    return head + (f"Where both flutter ({len(both)} of {len(exact)} a_e values), the largest |difference| is "
+                   f"{size:.3f} at a_e = {worst['a_e [-]']:g} ({size / worst['U_flutter_exact [-]']:.1%}): "
+                   "a gap to the paper's open-loop curve larger than this is not the approximation's.</p>")
+
+
 for fig in FIGURES:
     number = int(fig["id"][3:])
     built = [p for p in fig["images"] if str(Path(p)) in BUILT]
@@ -130,6 +152,8 @@ for fig in FIGURES:
         parts.append(f'<p class="missing">Not built: {esc(fig.get("not_built", "no PNG was built"))}.</p>')
     parts.append(f'<p><b>The project\'s figure.</b> {esc(fig["caption"])}</p>')
     parts.append(f'<p><b>What the paper says.</b> {esc(fig["paper"])}</p>')
+    if fig["id"] == "fig06":
+        parts.append(jones_error_paragraph(EXACT_FLUTTER))
     rows = CLAIMS[CLAIMS["id"].isin(fig["claims"])]
     if len(rows):
         parts.append("<p><b>The paper's statements, checked.</b></p>")
@@ -197,10 +221,34 @@ display(HTML("<details><summary>workflow/config/config.yaml (validated, defaults
 
 
 # %% [markdown]
+# ## The model: each equation of the paper and the function that computes it
+#
+# From the table in `paper/model.md` §18; the derivation of each row is in the section named in
+# its last column.
+
+# %%
+# The page sits at results/report/, so the repository file is two folders up.
+MODEL_LINK = '<a href="../../paper/model.md">paper/model.md</a>'
+
+
+def equation_table(path: str) -> pd.DataFrame:
+    """The rows between model.md's equation-table markers, as text cells (backticks dropped)."""
+    body = Path(path).read_text().split("<!-- equation-table:start -->", 1)[1]
+    body = body.split("<!-- equation-table:end -->", 1)[0]
+    rows = [[cell.strip().replace("`", "") for cell in line.strip().strip("|").split("|")]
+            for line in body.strip().splitlines() if line.startswith("|")]
+    return pd.DataFrame(rows[2:], columns=rows[0])
+
+
+display(HTML(f"<p>Derivation, units and every reconstructed choice: {MODEL_LINK}.</p>"
+             + table(equation_table(model_md))))
+
+# %% [markdown]
 # ## Assumptions
 #
 # Every choice the paper leaves open is a named entry under `assumptions:` in
-# `workflow/config/config.yaml`; these are the values this build used.
+# `workflow/config/config.yaml`; these are the values this build used. What each one means and
+# why it was chosen: `paper/model.md` §16.
 
 # %%
 assumptions = pd.DataFrame([

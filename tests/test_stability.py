@@ -36,7 +36,7 @@ def test_default_airfoil_flutter_within_1_percent_of_exact_theodorsen(a_e):
 
 
 def test_default_airfoil_matches_the_reference_table():
-    # notes/model.md section 7 (computed independently when the project started)
+    # paper/model.md §17 (computed independently when the project started)
     table = {-0.6: (6.01, np.inf), -0.5: (5.92, np.inf), -0.4: (6.01, 14.14), -0.3: (6.37, 10.00),
              -0.2: (7.23, 8.16), -0.1: (8.98, 7.07), 0.0: (12.56, 6.32)}
     for a_e, (flutter, divergence) in table.items():
@@ -91,7 +91,7 @@ def test_crossings_are_located_to_1e_6(model):
 
 
 def test_body_freedom_flutter_without_tail_comes_first_and_tail_suppresses_it():
-    # notes/model.md section 11: body-freedom flutter near 0.25 omega_h at 5.67 (a_e = -0.4)
+    # paper/model.md §17: body-freedom flutter near 0.25 omega_h at 5.67 (a_e = -0.4)
     no_tail = stability_boundaries(Aircraft(tail_ratio=0.0), 15.0)
     first = no_tail.crossings[0]
     assert first.kind == "flutter" and first.U == pytest.approx(5.66, abs=0.02)
@@ -117,6 +117,30 @@ def test_closed_loop_gain_moves_the_boundary():
 def test_invalid_speed_range_rejected(U_max):
     with pytest.raises(ValueError, match="U_max"):
         stability_boundaries(Airfoil(), U_max)
+
+
+@pytest.mark.parametrize("model, U_max, onsets", [
+    (Airfoil(a_e=-0.4), 1e6, {"flutter": 6.00684, "divergence": np.sqrt(200)}),
+    (Aircraft(), 3000.0, {"flutter": 5.66172}),
+])
+def test_wide_speed_range_keeps_every_crossing(model, U_max, onsets):
+    # tolerances taken from ||A(U_max)|| ~ U_max**2 once hid these low-speed onsets
+    sb = stability_boundaries(model, U_max)
+    for kind, U in onsets.items():
+        assert sb.first(kind) == pytest.approx(U, rel=1e-5)
+
+
+def test_cross_check_flags_a_crossing_missed_below_the_linear_sweep(monkeypatch):
+    import aeroservo.stability as stability
+
+    real_roots = stability._quadratic_real_roots
+    # lose every flutter candidate (bialternate sums are larger than A itself)
+    assert stability_boundaries(Aircraft(), 3000.0).consistent
+    monkeypatch.setattr(stability, "_quadratic_real_roots",
+                        lambda M0, *rest: real_roots(M0, *rest) if M0.shape[0] < 20 else np.array([]))
+    sb = stability_boundaries(Aircraft(), 3000.0)  # both onsets lie below the linear sweep's 7.5
+    assert sb.first("flutter") == np.inf
+    assert not sb.consistent and "disagrees" in sb.message
 
 
 def test_boundaries_table_columns_and_infinite_when_absent():

@@ -1,5 +1,7 @@
 """Structural models: the three-DOF airfoil and the four-DOF pitching aircraft.
 
+Derivation: paper/model.md §2-§8 (the paper's Eqs. 1 and 4-6).
+
 Both models produce the paper's state-space form (Eq. 6) ``x' = A(U) x + B u`` with time in
 seconds, ``u = beta_c`` the commanded flap angle [rad], and the nondimensional airspeed
 ``U = U / (b omega_h)``. Because every aerodynamic term is a monomial in ``U/b``, the
@@ -21,6 +23,7 @@ from __future__ import annotations
 
 import numbers
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -33,6 +36,8 @@ __all__ = [
     "STIFFNESS_CONVENTIONS",
     "LAG_REALISATIONS",
     "TAIL_AERODYNAMICS",
+    "check_model",
+    "check_airspeed",
 ]
 
 #: ``"fixed_stiffness"``: K_alpha stays the reference section's as a_e moves (mass and stiffness
@@ -68,6 +73,12 @@ class PolynomialStateSpace:
     C: np.ndarray
     state_names: tuple[str, ...]
     output_names: tuple[str, ...]
+
+    def read_only(self) -> "PolynomialStateSpace":
+        """This state space with its arrays made read-only, so that a shared copy cannot be changed."""
+        for matrix in (self.A0, self.A1, self.A2, self.B, self.C):
+            matrix.setflags(write=False)
+        return self
 
     def A(self, U):
         """System matrix at airspeed(s) ``U``; an array of speeds gives a stack (..., n, n)."""
@@ -232,6 +243,51 @@ def _check_choice(key: str, value, choices) -> None:
     _check(value in choices, key, value, "one of " + ", ".join(map(repr, choices)))
 
 
+def _check_real(key: str, value) -> None:
+    """A finite real number; bools are rejected although Python counts them as integers."""
+    is_real = isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    _check(is_real and bool(np.isfinite(value)), key, value, "a finite real number")
+
+
+def check_model(model, argument: str = "model"):
+    """Return ``model`` if it is a model, else raise a TypeError naming the argument.
+
+    A model is an :class:`Airfoil`, an :class:`Aircraft`, or any object with their
+    ``coefficients()`` method and ``time_scale`` [rad/s] (e.g. a constructed test case).
+
+    Parameters
+    ----------
+    model : object
+        The value passed to a public function.
+    argument : str
+        The argument's name, for the message.
+    """
+    duck = callable(getattr(model, "coefficients", None)) and hasattr(model, "time_scale")
+    if not (isinstance(model, (Airfoil, Aircraft)) or duck):
+        raise TypeError(f"invalid {argument}: got {type(model).__name__}, must be an Airfoil or an Aircraft "
+                        "(or an object with their coefficients() and time_scale)")
+    return model
+
+
+def check_airspeed(U, argument: str = "U"):
+    """Return the airspeed(s) ``U`` [-] as float (array if given one), else raise ValueError.
+
+    Parameters
+    ----------
+    U : float or array_like
+        Nondimensional airspeed(s) ``U/(b omega_h)`` [-]; each must be finite and >= 0.
+    argument : str
+        The argument's name, for the message.
+    """
+    try:
+        values = np.asarray(U, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"invalid {argument} = {U!r}: must be a nondimensional airspeed, finite and >= 0") from None
+    bad = values[~(np.isfinite(values) & (values >= 0))]
+    _check(bad.size == 0, argument, float(bad[0]) if bad.size else U, "a finite nondimensional airspeed >= 0")
+    return values if values.ndim else float(values)
+
+
 @dataclass(frozen=True)
 class Airfoil:
     """Three-DOF typical section (plunge, pitch about the shear centre ``a_e``, irreversible flap).
@@ -287,15 +343,19 @@ class Airfoil:
     wagner: WagnerApproximation = field(default=JONES_WAGNER)
 
     def __post_init__(self):
-        if self.a_e is None:
+        a_e_from_a = self.a_e is None
+        if a_e_from_a:
             object.__setattr__(self, "a_e", self.a)
         for key in ("mu", "a", "c", "x_alpha", "r_alpha_sq", "x_beta", "r_beta_sq", "omega_h",
                     "omega_alpha", "omega_beta", "a_e", "actuator_damping"):
-            value = getattr(self, key)
-            _check(isinstance(value, numbers.Real) and bool(np.isfinite(value)), key, value, "a finite number")
+            _check_real(key, getattr(self, key))
         _check(self.mu > 0, "mu", self.mu, "> 0")
         for key in ("a", "c", "a_e"):
             _check(-1 < getattr(self, key) < 1, key, getattr(self, key), "in (-1, 1) semichords")
+        # the flap is the chord aft of its hinge: a shear centre behind it would sit on the flap
+        _check(self.a_e < self.c, "a_e", self.a_e,
+               f"in (-1, c) = (-1, {self.c:g}) semichords (shear centre ahead of the flap hinge c)"
+               + ("; a_e defaults to a" if a_e_from_a else ""))
         _check(-1 < self.a + self.x_alpha < 1, "x_alpha", self.x_alpha,
                f"such that the c.g. a + x_alpha lies in (-1, 1) (a = {self.a})")
         _check(self.r_alpha_sq > self.x_alpha**2, "r_alpha_sq", self.r_alpha_sq,
@@ -308,7 +368,7 @@ class Airfoil:
         _check_choice("lag_realisation", self.lag_realisation, LAG_REALISATIONS)
         _check(isinstance(self.wagner, WagnerApproximation), "wagner", self.wagner, "a WagnerApproximation")
 
-    # -- mass properties about the design shear centre (fixed about mid-chord, notes §2) --
+    # -- mass properties about the design shear centre (fixed about mid-chord, paper/model.md §2) --
     @property
     def x_cg(self) -> float:
         """Centre of gravity [semichords from mid-chord]."""
@@ -349,8 +409,21 @@ class Airfoil:
         return _wing_mass(self, self.a_e if a_e is None else a_e)
 
     def coefficients(self, a_e=None) -> PolynomialStateSpace:
-        """State space as a polynomial in airspeed (``a_e`` may be complex for complex-step)."""
-        a_e = self.a_e if a_e is None else a_e
+        """State space as a polynomial in airspeed (``a_e`` may be complex for complex-step).
+
+        Without arguments the model's own state space, assembled once and shared (read-only).
+        """
+        if a_e is None:
+            return self._own_coefficients
+        return self._assembled(a_e)
+
+    @cached_property
+    def _own_coefficients(self) -> PolynomialStateSpace:
+        # cached_property writes to the instance __dict__, which a frozen dataclass allows;
+        # replace() builds a new instance, so a changed model never sees a stale cache
+        return self._assembled(self.a_e).read_only()
+
+    def _assembled(self, a_e) -> PolynomialStateSpace:
         wing = _wing_surface(self, a_e, np.eye(3))
         K = np.diag([self.omega_h**2, 0.0, 0.0]).astype(np.result_type(a_e, float))
         K[1, 1] = _pitch_stiffness(self, a_e)
@@ -404,8 +477,7 @@ def _wing_surface(af: Airfoil, a_e, T) -> _Surface:
 
 
 def _state_space(coeffs: PolynomialStateSpace, U):
-    U = float(U)
-    _check(np.isfinite(U) and U >= 0, "U", U, "a finite nondimensional airspeed >= 0")
+    U = check_airspeed(float(U))
     return coeffs.A(U), coeffs.B.copy(), coeffs.C.copy()
 
 
@@ -448,8 +520,7 @@ class Aircraft:
     def __post_init__(self):
         _check(isinstance(self.airfoil, Airfoil), "airfoil", type(self.airfoil).__name__, "an Airfoil")
         for key in ("x_bar", "x_tail", "tail_ratio", "body_gyration", "body_mass_ratio"):
-            value = getattr(self, key)
-            _check(isinstance(value, numbers.Real) and bool(np.isfinite(value)), key, value, "a finite number")
+            _check_real(key, getattr(self, key))
         _check(self.x_bar > 1, "x_bar", self.x_bar, "> 1 (wing leading edge aft of the pivot)")
         _check(self.tail_ratio >= 0, "tail_ratio", self.tail_ratio, ">= 0")
         _check(self.x_tail - self.tail_ratio > self.x_bar + 1, "x_tail", self.x_tail,
@@ -497,10 +568,20 @@ class Aircraft:
         return M
 
     def coefficients(self, a_e=None, x_bar=None) -> PolynomialStateSpace:
-        """State space as a polynomial in airspeed (``a_e``, ``x_bar`` may be complex)."""
+        """State space as a polynomial in airspeed (``a_e``, ``x_bar`` may be complex).
+
+        Without arguments the model's own state space, assembled once and shared (read-only).
+        """
+        if a_e is None and x_bar is None:
+            return self._own_coefficients
+        return self._assembled(self.a_e if a_e is None else a_e, self.x_bar if x_bar is None else x_bar)
+
+    @cached_property
+    def _own_coefficients(self) -> PolynomialStateSpace:
+        return self._assembled(self.a_e, self.x_bar).read_only()  # see Airfoil._own_coefficients
+
+    def _assembled(self, a_e, x_bar) -> PolynomialStateSpace:
         af = self.airfoil
-        a_e = self.a_e if a_e is None else a_e
-        x_bar = self.x_bar if x_bar is None else x_bar
         surfaces = [_wing_surface(af, a_e, self._wing_map(a_e, x_bar))]
         if self.tail_ratio > 0:
             Tt = np.zeros((2, 4))

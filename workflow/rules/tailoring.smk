@@ -4,7 +4,7 @@
 
 rule airfoil_tailoring:
     input:
-        script_inputs("tailoring", "cases"),
+        script_inputs("products"),
     output:
         "{root}/data/fig07_airfoil_history.csv",
     params:
@@ -24,7 +24,7 @@ rule airfoil_tailoring:
 
 rule aircraft_tailoring:
     input:
-        script_inputs("tailoring", "cases"),
+        script_inputs("products"),
     output:
         "{root}/data/fig10_aircraft_history.csv",
     params:
@@ -45,7 +45,7 @@ rule aircraft_tailoring:
 
 rule airfoil_root_locus:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig07_airfoil_history.csv",
     output:
         "{root}/data/fig09_root_locus.csv",
@@ -67,7 +67,7 @@ rule airfoil_root_locus:
 
 rule aircraft_root_locus:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig10_aircraft_history.csv",
     output:
         "{root}/data/fig13_root_locus.csv",
@@ -90,7 +90,7 @@ rule aircraft_root_locus:
 
 rule aircraft_modified_pole_zero:
     input:
-        script_inputs("control", "cases"),
+        script_inputs("products"),
         history="{root}/data/fig10_aircraft_history.csv",
     output:
         "{root}/data/fig12_poles_zeros.csv",

@@ -4,22 +4,24 @@ All variants run in this one process: the models and laws are rebuilt per varian
 numbers are those its own job computed before, and each file is written as soon as it is done.
 """
 import adapter
-from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, tailoring_settings
+from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, grid_values, tailoring_settings
 from aeroservo.sweeps import key_results
 
 
 def variant_results(c):
     """The key results (:func:`aeroservo.sweeps.key_results`) of one full configuration ``c``."""
+    models = {"airfoil": airfoil_from_config(c["airfoil"], c["assumptions"]),
+              "aircraft": aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
+                                               tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0))}
     runs = {run: (c["tailoring"][run]["design0"],
-                  tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"]))
-            for run in ("airfoil", "aircraft")}
+                  tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"], model))
+            for run, model in models.items()}
     study = c["weighting_study"]
-    return key_results(airfoil_from_config(c["airfoil"], c["assumptions"]),
-                       aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
-                                            tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0)),
-                       **control_settings(c["control"], c["assumptions"]), airfoil_run=runs["airfoil"],
-                       aircraft_run=runs["aircraft"], a_e=adapter.linspace(study["a_e"]), U_des=study["U_des"],
-                       U_max=study["U_max"])
+    # control.Q and X0 are shared: key_results gives each model the entries that name its own states
+    return key_results(models["airfoil"], models["aircraft"],
+                       **control_settings(c["control"], c["assumptions"], models["aircraft"]),
+                       airfoil_run=runs["airfoil"], aircraft_run=runs["aircraft"], a_e=grid_values(study["a_e"]),
+                       U_des=study["U_des"], U_max=study["U_max"])
 
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

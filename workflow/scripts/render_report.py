@@ -55,6 +55,8 @@ if __name__ == "__main__":  # a Snakemake job; importing this module (the tests)
         "weighting_csv": inp.weighting,
         "sweep_csv": inp.sweep,
         "sweep_png": inp.sweep_png,
+        "model_md": inp.model,
+        "exact_flutter_csv": inp.exact_flutter,
         "rulegraph_png": inp.rulegraph,
         "figure_files": list(inp.images),
         "config": dict(snakemake.params.config),  # noqa: F821
