@@ -59,7 +59,7 @@ def test_lint_is_clean():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-def test_plain_snakemake_uses_the_default_profile_and_plans_every_figure():
+def test_a_dry_run_plans_every_figure():
     result = _run(ROOT, "-n", "--forceall")
     assert result.returncode == 0, result.stderr
     for rule in ("fig01", "fig02", "fig06", "aircraft_open_loop_boundaries", "airfoil_open_loop_boundaries"):

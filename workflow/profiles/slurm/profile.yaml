@@ -1,7 +1,6 @@
 # SLURM profile: `snakemake --profile workflow/profiles/slurm` submits every rule as a SLURM job through
 # snakemake-executor-plugin-slurm (install environment-slurm.lock). Made for the one-node cluster of
 # tests/slurm/start_cluster.sh; on a real cluster change slurm_partition (and add slurm_account).
-# The default workflow profile (workflow/profiles/default) is still read too and wins on shared keys.
 executor: slurm
 jobs: 4
 default-resources:
