@@ -194,3 +194,149 @@ tailoring:
   pole_zero_aircraft:      # Fig. 12: the aircraft's modified structure
     U: {start: 0.5, stop: 8.0, num: 31}
     outputs: [theta, h, alpha_e]
+
+# The reconstruction search (target `reconstruction_search`, not part of `all`; issue 9): which set
+# of the unstated assumptions does the paper support? Candidates are drawn by a scrambled Sobol
+# sequence over `dimensions`, screened on the claims that need no tailoring cycles, the best
+# promoted to every claim, then refined around the best (src/aeroservo/search.py).
+reconstruction_search:
+  seed: 1988
+  screen_candidates: 1024     # Sobol points (a power of 2); the default is screened as well
+  full_candidates: 32         # the best screened get every claim (plus the default)
+  refinement:
+    candidates: 16            # a Sobol cloud (a power of 2, or 0) around the best full candidate
+    shrink: 0.2               # box width in unit coordinates of each numeric dimension
+  candidates_per_chunk: 64    # one job per chunk; results are byte-identical for any value
+  evaluator: "aeroservo.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
+  discrepancy_cap: 3.0        # a claim's discrepancy counts at most this in a score; pending = the cap
+  # Grids each fidelity uses instead of the paper's (config key path -> value). Chosen so that
+  # every a_e and speed a claim names (-0.4, 0, 5.5, 6, 7 ...) stays a grid point.
+  grids:
+    screen:
+      open_loop.aircraft.a_e.num: 21
+      open_loop.airfoil.a_e.num: 21
+      cost_grid.aircraft.a_e.num: 21
+      cost_grid.aircraft.U_des.num: 19
+      cost_grid.airfoil.a_e.num: 21
+      cost_grid.airfoil.U_des.num: 19
+      closed_loop.a_e.num: 21
+      pole_zero.aircraft.U.num: 16
+      pole_zero.airfoil.U.num: 18
+    full:
+      open_loop.aircraft.a_e.num: 41
+      open_loop.airfoil.a_e.num: 41
+      cost_grid.aircraft.a_e.num: 21
+      cost_grid.aircraft.U_des.num: 37
+      cost_grid.airfoil.a_e.num: 21
+      cost_grid.airfoil.U_des.num: 37
+      closed_loop.a_e.num: 41
+      pole_zero.aircraft.U.num: 16
+      pole_zero.airfoil.U.num: 18
+      tailoring.pole_zero_aircraft.U.num: 16
+  # Fixed before any search was run. Rule: for every figure with two or more claims, hold out
+  # its last claim in paper/claims.csv order (the order the paper makes them in); every other
+  # claim is fitted. One per figure, so each figure keeps most of its evidence for the fit and
+  # contributes one prediction; figures with one claim (fig09, fig11) are all fit.
+  claims:
+    held_out: [fig02_aft_lowers_divergence, fig03_ridge_7_8, fig05_udes55_low, fig04_zeros_near_body_freedom,
+               fig06_forward_little_benefit, fig08_alpha_zero_moves_left, fig07_final_udes,
+               fig10_stopped_cycle_19, fig12_zeros_separated, fig13_initial_divergence_4_5]
+  validation:
+    tie_tolerance: 0.25       # fit scores within this of the best tie [-]
+    pinned_spread: 0.34       # a dimension whose tied values span at most this is pinned [-]
+    top: 5                    # candidates listed in the summary
+  # Each dimension: a config key path and either `range: [lo, hi]` with `scale: linear|log` or
+  # `choices: [...]`, and the `source` of that range. Add one here to search it.
+  dimensions:
+    lqr_weighting:
+      key: assumptions.lqr_weighting.value
+      choices: [omega_h, seconds]
+      source: "Paper: Q = I, R = 1 without units; the two readings of assumptions.lqr_weighting."
+    body_mass_ratio:
+      key: assumptions.body_mass_ratio.value
+      range: [0.1, 10.0]
+      scale: log
+      source: "Not stated (only the radius of gyration 10); a fuselage/tail ten times lighter to ten times heavier than the wing, as in issue 9's probe."
+    actuator_damping:
+      key: assumptions.actuator_damping.value
+      range: [0.3, 1.0]
+      scale: linear
+      source: "Not stated (Eq. 5 fixes only 300 rad/s); lightly damped to critically damped, the span of assumptions.actuator_damping."
+    x_beta:
+      key: assumptions.x_beta.value
+      range: [-0.05, 0.05]
+      scale: linear
+      source: "Karpel's -0.025 and the secondary +0.025, doubled either way: sign and size are both open."
+    flap_states_weighted:
+      key: control.Q
+      choices: [{}, {beta: 0.0, beta_dot: 0.0}]
+      source: "The paper's X includes control deflections and rates; its C (identity with zeros on the lag states) leaves open whether Q weighs beta and beta_dot."
+    stability_index_time:
+      key: assumptions.time_unit.value
+      choices: [seconds, omega_h]
+      source: "The stability index F_s is a sum of exp(rho sigma); with rho = 1 the time unit of sigma changes how smooth it is."
+    airfoil_move_a_e:
+      key: tailoring.airfoil.settings.move_limits.a_e
+      range: [0.01, 0.05]
+      scale: linear
+      source: "Move limits (Eq. 14f) not stated; half to 2.5 times today's 0.02."
+    airfoil_move_U_des:
+      key: tailoring.airfoil.settings.move_limits.U_des
+      range: [0.1, 0.5]
+      scale: linear
+      source: "Move limits (Eq. 14f) not stated; around today's 0.25."
+    airfoil_bounds_U_des:
+      key: tailoring.airfoil.settings.bounds.U_des
+      choices: [[3.0, 9.0], [4.0, 8.0], [1.0, 10.0]]
+      source: "Side constraints (Eq. 14e) not stated; today's, tighter, and the whole cost-map range."
+    airfoil_bounds_a_e:
+      key: tailoring.airfoil.settings.bounds.a_e
+      choices: [[-0.6, 0.2], [-0.5, 0.1]]
+      source: "Side constraints (Eq. 14e) not stated; the figures' a_e range, and a tighter one."
+    airfoil_speeds:
+      key: tailoring.airfoil.settings.speeds
+      choices: [[2, 3, 4, 5, 6, 7, 8, 9, 10], [3, 4, 5, 6, 7, 8, 9, 10], [4, 5, 6, 7, 8, 9, 10]]
+      source: "The paper never lists the integer speeds of a run; U = 1 stays out (slow lag poles)."
+    aircraft_move_a_e:
+      key: tailoring.aircraft.settings.move_limits.a_e
+      range: [0.01, 0.05]
+      scale: linear
+      source: "Move limits (Eq. 14f) not stated; half to 2.5 times today's 0.02."
+    aircraft_move_x_bar:
+      key: tailoring.aircraft.settings.move_limits.x_bar
+      range: [0.1, 0.5]
+      scale: linear
+      source: "Move limits (Eq. 14f) not stated; around today's 0.25."
+    aircraft_move_U_des:
+      key: tailoring.aircraft.settings.move_limits.U_des
+      range: [0.1, 0.5]
+      scale: linear
+      source: "Move limits (Eq. 14f) not stated; around today's 0.25."
+    aircraft_move_Q_theta:
+      key: tailoring.aircraft.settings.move_limits.Q_theta
+      range: [0.1, 1.0]
+      scale: log
+      source: "Move limits (Eq. 14f) not stated; Fig. 11 shows Q_theta growing several-fold in a few cycles."
+    aircraft_bounds_Q_theta:
+      key: tailoring.aircraft.settings.bounds.Q_theta
+      choices: [[0.01, 10.0], [0.1, 10.0], [0.01, 100.0]]
+      source: "Side constraints (Eq. 14e) not stated; today's, a higher floor, a higher ceiling."
+    aircraft_speeds:
+      key: tailoring.aircraft.settings.speeds
+      choices: [[2, 3, 4, 5, 6, 7, 8, 9, 10], [3, 4, 5, 6, 7, 8, 9, 10], [4, 5, 6, 7, 8, 9, 10]]
+      source: "Issue 9's probe: the paper's aircraft story (divergent to 5, stable at 6, flutter at 7) needs the run's speeds to start at 4; the paper never lists them."
+    # To enable after the tables branch lands (their keys/values do not exist yet):
+    # lqr_weighting:              # replaces the two-choice entry above
+    #   key: assumptions.lqr_weighting.value
+    #   range: [1.0, 300.0]       # 1 rad/s (seconds) to omega_beta
+    #   scale: log
+    #   source: "Rates divided by omega_ref, cost over omega_ref t; from seconds to the actuator frequency."
+    # x0_rate_reading:
+    #   key: assumptions.x0_rate.value
+    #   choices: [rad_per_s, per_omega_ref]
+    #   source: "The paper gives alpha_e_dot(0) = -0.07635 rad/s; it may be read per omega_ref t."
+    # tail_load_scaling:
+    #   key: assumptions.tail_load_scaling.value
+    #   range: [0.5, 2.0]
+    #   scale: log
+    #   source: "The paper applies an unstated scaling factor to the three-DOF loads for the four-DOF model."

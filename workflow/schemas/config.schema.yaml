@@ -271,5 +271,59 @@ properties:
         properties:
           U: {$ref: "#/definitions/speed_grid"}
           outputs: {$ref: "#/definitions/outputs"}
+  reconstruction_search:
+    description: the reconstruction search (issue 9); dimensions are checked against the config at start-up
+    type: object
+    additionalProperties: false
+    required: [seed, screen_candidates, full_candidates, refinement, candidates_per_chunk, evaluator,
+               discrepancy_cap, grids, claims, validation, dimensions]
+    properties:
+      seed: {type: integer, minimum: 0}
+      screen_candidates: {type: integer, minimum: 1}
+      full_candidates: {type: integer, minimum: 0}
+      refinement:
+        type: object
+        additionalProperties: false
+        required: [candidates, shrink]
+        properties:
+          candidates: {type: integer, minimum: 0}
+          shrink: {type: number, exclusiveMinimum: 0, maximum: 1}
+      candidates_per_chunk: {type: integer, minimum: 1}
+      evaluator: {type: string, pattern: "^[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_]*$"}
+      discrepancy_cap: {type: number, exclusiveMinimum: 0}
+      grids:
+        type: object
+        additionalProperties: false
+        required: [screen, full]
+        properties:
+          screen: {type: object}
+          full: {type: object}
+      claims:
+        type: object
+        additionalProperties: false
+        required: [held_out]
+        properties:
+          held_out: {type: array, items: {type: string}}
+      validation:
+        type: object
+        additionalProperties: false
+        required: [tie_tolerance, pinned_spread, top]
+        properties:
+          tie_tolerance: {type: number, minimum: 0}
+          pinned_spread: {type: number, minimum: 0, maximum: 1}
+          top: {type: integer, minimum: 1}
+      dimensions:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [key, source]
+          properties:
+            key: {type: string, minLength: 1}
+            range: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+            scale: {enum: [linear, log]}
+            choices: {type: array}
+            source: {type: string, minLength: 1}
 required: [airfoil, aircraft, assumptions, open_loop, control, cost_grid, closed_loop, pole_zero, weighting_study,
            tailoring]

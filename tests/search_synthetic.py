@@ -1,0 +1,53 @@
+"""A cheap synthetic evaluator for the reconstruction search (no physics).
+
+Each synthetic claim's discrepancy [-] is the distance of one configuration value from a hidden
+"paper" reconstruction, divided by a tolerance, so 1 = at the edge of "reproduced". The search
+engine must find the hidden values (identifiability) and must treat the evaluator as opaque.
+Imported by the workflow's jobs through ``reconstruction_search.evaluator =
+"search_synthetic:evaluate"`` with tests/ on PYTHONPATH.
+"""
+import math
+
+import pandas as pd
+
+#: The hidden reconstruction the synthetic "paper" was made from.
+TRUTH = {"body_mass_ratio": 0.5, "actuator_damping": 0.45, "x_beta": 0.03, "speeds_start": 4,
+         "move_a_e": 0.03, "weighting": "seconds"}
+
+
+def _claims(config):
+    a = config["assumptions"]
+    run = config["tailoring"]["airfoil"]["settings"]
+    return [
+        ("figA_mass", "figA", "screen", abs(math.log(a["body_mass_ratio"]["value"] / TRUTH["body_mass_ratio"])) / 0.1),
+        ("figA_damping", "figA", "screen", abs(a["actuator_damping"]["value"] - TRUTH["actuator_damping"]) / 0.03),
+        ("figB_x_beta", "figB", "screen", abs(a["x_beta"]["value"] - TRUTH["x_beta"]) / 0.005),
+        ("figB_weighting", "figB", "screen", 0.0 if a["lqr_weighting"]["value"] == TRUTH["weighting"] else 2.0),
+        ("figC_speeds", "figC", "full", abs(run["speeds"][0] - TRUTH["speeds_start"]) * 1.5),
+        ("figC_move", "figC", "full", abs(run["move_limits"]["a_e"] - TRUTH["move_a_e"]) / 0.004),
+        ("figD_mass_again", "figD", "full", abs(a["body_mass_ratio"]["value"] - TRUTH["body_mass_ratio"]) / 0.05),
+        ("figD_pending", "figD", "full", math.nan),
+    ]
+
+
+CLAIM_IDS = tuple(c[0] for c in _claims({"assumptions": {k: {"value": 1.0} for k in
+                                                           ("body_mass_ratio", "actuator_damping", "x_beta",
+                                                            "lqr_weighting")},
+                                         "tailoring": {"airfoil": {"settings": {"speeds": [1],
+                                                                                "move_limits": {"a_e": 0}}}}}))
+
+
+def _verdict(d):
+    if math.isnan(d):
+        return "pending"
+    return "reproduced" if d <= 1 else ("qualitatively" if d <= 2 else "not")
+
+
+def evaluate(config, fidelity):
+    """Synthetic claim scores: columns id, figure, verdict, discrepancy, project_value."""
+    rows = [{"id": i, "figure": f, "verdict": _verdict(d), "discrepancy": d, "project_value": f"{d:.3f}"}
+            for i, f, level, d in _claims(config) if fidelity == "full" or level == "screen"]
+    return pd.DataFrame(rows)
+
+
+evaluate.claim_ids = CLAIM_IDS
