@@ -263,7 +263,8 @@ def claims_evaluator(config: Mapping, fidelity: str) -> pd.DataFrame:
 
     tables = claim_tables(config, fidelity)
     context = {"omega_h": config["airfoil"]["omega_h"]}
-    return score_claims(tables, context, ids=claims_at(fidelity))
+    scores = score_claims(tables, context, ids=claims_at(fidelity))
+    return scores.rename(columns={"discrepancy [-]": "discrepancy"})
 
 
 def _registry_ids() -> tuple[str, ...]:
@@ -398,10 +399,12 @@ def refine_candidates(dimensions: Sequence[Dimension], candidates: pd.DataFrame,
 
 def candidates_wide(candidates: pd.DataFrame, long: pd.DataFrame, scores: pd.DataFrame, stage: str) -> pd.DataFrame:
     """One row per candidate: its values, stage, fidelity, scores, and each claim's verdict, discrepancy and value."""
-    pivot = long.pivot(index="candidate", columns="id", values=["verdict", "discrepancy", "project_value"])
     ids = list(pd.unique(long["id"]))
-    columns = {f"{i}: {what}": pivot[(src, i)] for i in ids
-               for what, src in (("verdict", "verdict"), ("discrepancy [-]", "discrepancy"), ("value", "project_value"))}
+    tables = {what: long.pivot(index="candidate", columns="id", values=source)
+              for what, source in (("verdict", "verdict"), ("discrepancy [-]", "discrepancy"), ("value", "project_value"))}
+    tables["discrepancy [-]"] = tables["discrepancy [-]"].astype(float)
+    pivot = tables["verdict"]
+    columns = {f"{i}: {what}": table[i] for i in ids for what, table in tables.items()}
     claims = pd.DataFrame(columns, index=pivot.index)
     out = candidates.merge(scores, on="candidate", how="inner")
     out.insert(1, "stage", stage)

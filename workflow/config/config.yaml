@@ -208,19 +208,20 @@ reconstruction_search:
     shrink: 0.2               # box width in unit coordinates of each numeric dimension
   candidates_per_chunk: 64    # one job per chunk; results are byte-identical for any value
   evaluator: "aeroservo.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
-  discrepancy_cap: 3.0        # a claim's discrepancy counts at most this in a score; pending = the cap
+  discrepancy_cap: 2.0        # a claim's discrepancy counts at most this in a score; pending = the cap (= absent)
   # Grids each fidelity uses instead of the paper's (config key path -> value). Chosen so that
   # every a_e and speed a claim names (-0.4, 0, 5.5, 6, 7 ...) stays a grid point.
   grids:
     screen:
-      open_loop.aircraft.a_e.num: 21
-      open_loop.airfoil.a_e.num: 21
-      cost_grid.aircraft.a_e.num: 21
-      cost_grid.aircraft.U_des.num: 19
-      cost_grid.airfoil.a_e.num: 21
+      open_loop.aircraft.a_e.num: 17          # a_e step 0.05
+      open_loop.aircraft.tail_ratio: [0.0, 1.0, 3.0]   # no tail, a middle one, the largest
+      open_loop.airfoil.a_e.num: 17
+      cost_grid.aircraft.a_e.num: 17
+      cost_grid.aircraft.U_des.num: 19        # U_des step 0.5
+      cost_grid.airfoil.a_e.num: 17
       cost_grid.airfoil.U_des.num: 19
-      closed_loop.a_e.num: 21
-      pole_zero.aircraft.U.num: 16
+      closed_loop.a_e.num: 17
+      pole_zero.aircraft.U.num: 16            # U step 0.5
       pole_zero.airfoil.U.num: 18
     full:
       open_loop.aircraft.a_e.num: 41

@@ -21,6 +21,7 @@ os.environ.update(
 sys.path.insert(0, str(ROOT / "src"))
 
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, tailoring_settings  # noqa: E402
+from aeroservo.search import deep_merge  # noqa: E402 - one definition, shared with the search
 from aeroservo.tailoring import validate_settings  # noqa: E402
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -50,14 +51,6 @@ def check_models(cfg, where):
                 raise ValueError(f"tailoring.{run}: {error}") from None
     except (ValueError, TypeError) as error:
         raise WorkflowError(f"{where}: invalid model configuration: {error}") from None
-
-
-def deep_merge(base, overrides):
-    """``base`` with ``overrides`` applied key by key (mappings merged, everything else replaced)."""
-    out = dict(base)
-    for key, value in overrides.items():
-        out[key] = deep_merge(base[key], value) if isinstance(value, dict) and isinstance(base.get(key), dict) else value
-    return out
 
 
 def load_studies():
