@@ -37,6 +37,7 @@ verify_csv = "results/verify/report.csv"
 weighting_csv = "results/data/lqr_weighting_study.csv"
 sweep_csv = "results/data/assumption_sweep.csv"
 sweep_png = "results/figures/assumption_sweep.png"
+search_summary_csv = "results/reference/search/summary.csv"  # committed: the search is too heavy for every build
 figure_files = []
 config = {}
 provenance = {}
@@ -194,6 +195,53 @@ display(HTML((image(sweep_png) if Path(sweep_png).exists() else "<p class='missi
 display(HTML("<details><summary>workflow/config/config.yaml (validated, defaults filled in)</summary><pre>"
              + esc(yaml.safe_dump(config, sort_keys=False)) + "</pre></details>"))
 
+
+# %% [markdown]
+# ## Which reconstruction does the paper support?
+#
+# The paper withholds its matrices and several settings, so every result stands on a
+# reconstruction. The reconstruction search (target `reconstruction_search`, configured under
+# `reconstruction_search:` in `workflow/config/config.yaml`; issue 9) samples the unstated
+# assumptions jointly, scores each candidate by the paper's own statements (sum of capped
+# discrepancies, lower is better), and validates the choice honestly: a fixed set of held-out
+# claims is reported as prediction, each figure is also left out in turn, and ties show which
+# assumptions the evidence pins down. The search is heavy, so this section reads its committed
+# summary, `results/reference/search/summary.csv`.
+
+# %%
+if Path(search_summary_csv).exists():
+    SEARCH = pd.read_csv(search_summary_csv, keep_default_na=False, na_values={"value": [""]})
+
+    def search_rows(section, value_name="value"):
+        return SEARCH[SEARCH["section"] == section].rename(columns={"value": value_name}).drop(columns="section")
+
+    verdict = SEARCH[SEARCH["section"] == "verdict"].set_index("item")
+    best_id = verdict.at["best_candidate", "detail"]
+    adopt = verdict.at["adopt", "value"] == 1
+    lines = [f"Best-supported candidate: <b>{esc(best_id)}</b>.",
+             f"Beats today's default on the fit claims: <b>{'yes' if verdict.at['beats_default_on_fit', 'value'] == 1 else 'no'}</b>"
+             f" ({esc(verdict.at['beats_default_on_fit', 'detail'])}).",
+             f"Held-out score at least the default's: <b>{'yes' if verdict.at['held_out_at_least_default', 'value'] == 1 else 'no'}</b>"
+             f" ({esc(verdict.at['held_out_at_least_default', 'detail'])}).",
+             "Adoption (issue 9 item 6): " + ("<b>both conditions hold</b>; the lead decides on adopting it."
+                                              if adopt else "<b>not supported</b>; today's default stays.")]
+    degeneracy = pd.concat([search_rows(s, "spread [-]").assign(stage=s.split("_")[1])
+                            for s in ("degeneracy_screen", "degeneracy_full")])
+    display(HTML("<p>" + "<br>".join(lines) + "</p>"
+                 + "<h4>Scores of the best candidates and the default</h4>" + table(search_rows("top", "score [-]"))
+                 + "<h4>The best candidate's assumptions</h4>" + table(search_rows("best_value"))
+                 + "<h4>Claims the best candidate loses to the default</h4>"
+                 + (table(search_rows("lost_claim", "discrepancy [-]")) if (SEARCH["section"] == "lost_claim").any()
+                    else "<p>none</p>")
+                 + "<h4>Leave one figure out</h4><p>For each figure, the best candidate on the other figures' claims, "
+                   "scored on the left-out figure (value) beside the default's score on it.</p>"
+                 + table(search_rows("leave_one_figure_out", "left-out score [-]"))
+                 + "<h4>Which assumptions the evidence pins down</h4>" + table(degeneracy)
+                 + "<h4>Claims no candidate reproduces</h4>"
+                 + table(search_rows("never_reproduced", "least discrepancy [-]"))))
+else:
+    display(HTML(f"<p class='missing'>{esc(search_summary_csv)} is not committed yet: run "
+                 "<code>snakemake -j2 reconstruction_search</code> and accept its summary.</p>"))
 
 # %% [markdown]
 # ## Assumptions

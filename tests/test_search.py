@@ -123,8 +123,8 @@ def test_identifiability_recovers_the_hidden_reconstruction():
         "actuator_damping"], "x_beta": synthetic.TRUTH["x_beta"], "airfoil_move_a_e": synthetic.TRUTH["move_a_e"]}
     for d in numeric:
         assert abs(d.unit(best.at[d.name, "value"]) - d.unit(truth[d.name])) <= resolution, d.name
-    assert best.at["lqr_weighting", "detail"] == '"seconds"'
-    assert best.at["airfoil_speeds", "detail"] == "[4, 5, 6, 7, 8, 9, 10]"
+    assert best.at["lqr_weighting", "detail"] == '"seconds" (default "omega_h")'
+    assert best.at["airfoil_speeds", "detail"].startswith("[4, 5, 6, 7, 8, 9, 10] ")
     assert summary.at[("verdict", "beats_default_on_fit"), "value"] == 1.0
     assert summary.at[("verdict", "held_out_at_least_default"), "value"] == 1.0
     assert "figD_pending" in summary.loc["never_reproduced"].index
@@ -218,3 +218,50 @@ def test_workflow_rejects_a_bad_dimension_before_any_job(tmp_path, edit, needle)
     assert result.returncode != 0
     assert needle in result.stdout + result.stderr
     assert not (project / "results" / "search").exists()
+
+
+# --- validation tables ---------------------------------------------------------------------
+
+def _long(rows):
+    return pd.DataFrame(rows, columns=["candidate", "id", "figure", "verdict", "discrepancy", "project_value"])
+
+
+def test_lost_claims_and_leave_one_figure_out_by_hand():
+    long = _long([
+        ("default", "a1", "A", "reproduced", 0.0, "1"), ("default", "b1", "B", "not", 2.0, "9"),
+        ("cand", "a1", "A", "qualitatively", 1.5, "2"), ("cand", "b1", "B", "reproduced", 0.0, "3"),
+    ])
+    lost = search.lost_claims(long, "cand", cap=2.0)
+    assert list(lost["id"]) == ["a1"] and lost.loc[0, "default_verdict"] == "reproduced"
+    lofo = search.leave_one_figure_out(long, cap=2.0).set_index("figure")
+    # leaving A out, the best on B is cand, which scores 1.5 on A (the default 0)
+    assert lofo.at["A", "chosen"] == "cand" and lofo.at["A", "left_out_score [-]"] == 1.5
+    assert lofo.at["B", "chosen"] == "default" and lofo.at["B", "left_out_score [-]"] == 2.0
+    never = search.never_reproduced(long)
+    assert never.empty
+
+
+def test_degeneracy_pins_what_the_ties_share():
+    dims = search.parse_dimensions(CONFIG, {k: CONFIG["reconstruction_search"]["dimensions"][k]
+                                            for k in ("x_beta", "stability_index_time")})
+    values = pd.DataFrame({"candidate": ["p", "q", "r"], "x_beta": [0.01, 0.011, -0.04],
+                           "stability_index_time": ['"seconds"', '"omega_h"', '"seconds"']})
+    scores = pd.DataFrame({"candidate": ["p", "q", "r"], "fit_score [-]": [1.0, 1.1, 5.0]})
+    table = search.degeneracy(dims, values, scores, tolerance=0.25, pinned_spread=0.34).set_index("dimension")
+    assert table.at["x_beta", "status"] == "pinned" and table.at["x_beta", "spread [-]"] == pytest.approx(0.01)
+    assert table.at["stability_index_time", "status"] == "free"
+    assert (table["n_tied"] == 2).all()
+
+
+def test_search_plots_draw_the_synthetic_search():
+    from matplotlib.figure import Figure
+
+    from aeroservo.search_plots import (search_claims_plot, search_never_reproduced_plot,
+                                        search_score_by_dimension_plot)
+    c = _small()
+    out = search.run_search(c, synthetic.evaluate)
+    dims = search.parse_dimensions(c, c["reconstruction_search"]["dimensions"])
+    candidates = pd.read_csv(io.StringIO(_csv(out["candidates"])), dtype={d.name: str for d in dims if not d.numeric})
+    for fig in (search_claims_plot(candidates, ["default", "s0001"]), search_score_by_dimension_plot(candidates, dims),
+                search_never_reproduced_plot(out["summary"])):
+        assert isinstance(fig, Figure) and fig.axes

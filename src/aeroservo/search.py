@@ -589,10 +589,12 @@ def search_summary(dimensions: Sequence[Dimension], candidates: pd.DataFrame, lo
             rows.append(_row("top", f"{cid}: {label}", s[f"{label}_score [-]"], f"{int(s[f'n_{label}_reproduced'])} of "
                              f"{int(s[f'n_{label}'])} {name} claims reproduced"))
     best_id = order["candidate"].iloc[0]
-    best = candidates.set_index("candidate").loc[best_id]
+    by_id = candidates.set_index("candidate")
+    best, default = by_id.loc[best_id], by_id.loc[DEFAULT_ID]
     for d in dimensions:
+        mine = "" if d.numeric else f"{best[d.name]} "
         rows.append(_row("best_value", d.name, best[d.name] if d.numeric else math.nan,
-                         "" if d.numeric else str(best[d.name])))
+                         f"{mine}(default {default[d.name]:.6g})" if d.numeric else f"{mine}(default {default[d.name]})"))
     for stage, (values, stage_scores) in sampled.items():
         table = degeneracy(dimensions, values, stage_scores, settings["tie_tolerance"], settings["pinned_spread"])
         for r in table.itertuples(index=False):

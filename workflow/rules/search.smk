@@ -7,67 +7,9 @@
 #   search_gather      {stage}.csv: the chunks of a stage, in order
 #   search_outputs     candidates.csv (one row per candidate and stage), summary.csv
 #   search_figures     figures/*.png|pdf
-import copy as _copy
-
-from aeroservo.search import STAGES, n_chunks, resolve_evaluator, evaluator_claim_ids, get_key  # noqa: E402
-from aeroservo.search import validate_search, nested  # noqa: E402
-from snakemake.utils import validate as _validate_schema  # noqa: E402
-
-SEARCH = "results/search"
-SEARCH_SECTION = config["reconstruction_search"]
-SEARCH_FIGURES = ["search_claims", "search_score_by_dimension", "search_never_reproduced"]
 
 
-def check_search(cfg):
-    """Reject a bad search section before any job, naming the key or dimension; return the dimensions."""
-    section = cfg["reconstruction_search"]
-    try:
-        evaluate = resolve_evaluator(section["evaluator"])
-        dimensions = validate_search(cfg, evaluator_claim_ids(evaluate))
-    except ValueError as error:
-        raise WorkflowError(f"config: {error}") from None
-    # every end of every range (and every choice) must itself be a valid configuration
-    base = {k: v for k, v in cfg.items() if k != "reconstruction_search"}
-    for d in dimensions:
-        for value in (d.lo, d.hi) if d.numeric else d.choices:
-            try:
-                _validate_schema(deep_merge(_copy.deepcopy(base), nested({d.key: value})), CONFIG_SCHEMA)
-            except WorkflowError as error:
-                raise WorkflowError(f"config: reconstruction_search.dimensions.{d.name}: value {value!r} at "
-                                    f"{d.key} is not a valid configuration: {error}") from None
-    return dimensions
-
-
-SEARCH_DIMENSIONS = check_search(config)
-
-
-def search_base(section_keys):
-    """The configuration a search job reads: every section but the search's own, plus the search
-    keys it needs (so that, e.g., a new held-out partition does not rerun the claim evaluations)."""
-    base = {k: v for k, v in config.items() if k != "reconstruction_search"}
-    base["reconstruction_search"] = {k: SEARCH_SECTION[k] for k in section_keys}
-    return base
-
-
-def search_src():
-    """src modules of the search and of its evaluator (when it lives in src/aeroservo)."""
-    evaluator_module = SEARCH_SECTION["evaluator"].split(":")[0]
-    names = ["search"] + ([evaluator_module.split(".")[1]] if evaluator_module.startswith("aeroservo.") else [])
-    return script_inputs(*names)
-
-
-def search_chunks(wildcards):
-    n = n_chunks(SEARCH_SECTION, wildcards.stage)
-    return [f"{SEARCH}/chunks/{wildcards.stage}_{i}of{n}.csv" for i in range(1, n + 1)]
-
-
-def previous_stage(wildcards):
-    """The candidates and claims of the stage before (none for the screen)."""
-    index = STAGES.index(wildcards.stage)
-    if index == 0:
-        return {}
-    before = STAGES[index - 1]
-    return {"candidates": f"{SEARCH}/{before}_candidates.csv", "claims": f"{SEARCH}/{before}.csv"}
+include: "search_common.smk"
 
 
 wildcard_constraints:
@@ -180,3 +122,25 @@ rule reconstruction_search:
     input:
         rules.search_outputs.output,
         rules.search_figures.output,
+
+
+rule verify_search:
+    """Target: the rebuilt search summary against results/reference/search/summary.csv (tolerances.csv)."""
+    input:
+        script_inputs("verify"),
+        "workflow/scripts/verify_references.py",
+        rebuilt=f"{SEARCH}/summary.csv",
+        reference="results/reference/search/summary.csv",
+        tolerances="results/reference/tolerances.csv",
+    output:
+        f"{SEARCH}/verify.txt",
+    params:
+        file="search/summary.csv",  # its name in tolerances.csv
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/verify_search.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/verify_search.tsv",
+    script:
+        "../scripts/search_verify.py"
