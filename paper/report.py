@@ -213,7 +213,8 @@ if Path(search_summary_csv).exists():
     SEARCH = pd.read_csv(search_summary_csv, keep_default_na=False, na_values={"value": [""]})
 
     def search_rows(section, value_name="value"):
-        return SEARCH[SEARCH["section"] == section].rename(columns={"value": value_name}).drop(columns="section")
+        rows = SEARCH[SEARCH["section"] == section].drop(columns="section")
+        return rows.assign(value=rows["value"].round(4)).rename(columns={"value": value_name})
 
     verdict = SEARCH[SEARCH["section"] == "verdict"].set_index("item")
     best_id = verdict.at["best_candidate", "detail"]

@@ -243,7 +243,7 @@ reconstruction_search:
                fig06_forward_little_benefit, fig08_alpha_zero_moves_left, fig07_final_udes,
                fig10_stopped_cycle_19, fig12_zeros_separated, fig13_initial_divergence_4_5]
   validation:
-    tie_tolerance: 0.25       # fit scores within this of the best tie [-]
+    tie_tolerance: 1.0        # fit scores within this of the best tie [-]: one claim at the edge of reproduced
     pinned_spread: 0.34       # a dimension whose tied values span at most this is pinned [-]
     top: 5                    # candidates listed in the summary
   # Each dimension: a config key path and either `range: [lo, hi]` with `scale: linear|log` or

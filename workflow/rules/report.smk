@@ -38,6 +38,7 @@ rule report:
         weighting="results/data/lqr_weighting_study.csv",
         sweep="results/data/assumption_sweep.csv",
         sweep_png="results/figures/assumption_sweep.png",
+        search_summary="results/reference/search/summary.csv",  # read by the notebook at its default path
         lock="environment.lock",
         images=REPORT_FIGURES,
     output:
