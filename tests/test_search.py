@@ -25,7 +25,7 @@ def _small(config=CONFIG, screen=16, full=4, refine=4, per_chunk=64):
     """The configured search, sized down, scored by the synthetic evaluator."""
     c = copy.deepcopy(config)
     s = c["reconstruction_search"]
-    s.update(screen_candidates=screen, full_candidates=full, candidates_per_chunk=per_chunk,
+    s.update(screen_candidates=screen, full_candidates=full, candidates_per_chunk={"screen": per_chunk, "full": per_chunk},
              evaluator="search_synthetic:evaluate")
     s["refinement"]["candidates"] = refine
     s["claims"]["held_out"] = ["figD_mass_again"]  # a prediction the fit claims imply (same unknown)

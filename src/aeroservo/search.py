@@ -660,8 +660,9 @@ def chunk_rows(n_rows: int, chunk: int, n_chunks: int) -> slice:
 
 
 def n_chunks(section: Mapping, stage: str) -> int:
-    """Number of chunk jobs of a stage (``candidates_per_chunk`` candidates each, at least one job)."""
-    return max(1, math.ceil(stage_count(section, stage) / section["candidates_per_chunk"]))
+    """Number of chunk jobs of a stage (``candidates_per_chunk.<fidelity>`` candidates each, at least one job)."""
+    per_chunk = section["candidates_per_chunk"][STAGE_FIDELITY[stage]]
+    return max(1, math.ceil(stage_count(section, stage) / per_chunk))
 
 
 def summary_settings(section: Mapping) -> dict:

@@ -206,7 +206,9 @@ reconstruction_search:
   refinement:
     candidates: 16            # a Sobol cloud (a power of 2, or 0) around the best full candidate
     shrink: 0.2               # box width in unit coordinates of each numeric dimension
-  candidates_per_chunk: 64    # one job per chunk; results are byte-identical for any value
+  candidates_per_chunk:       # one job per chunk, by fidelity (refine as full); byte-identical for any value
+    screen: 64
+    full: 4                   # a full candidate costs ~4x a screened one: smaller chunks keep both cores busy
   evaluator: "aeroservo.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
   discrepancy_cap: 2.0        # a claim's discrepancy counts at most this in a score; pending = the cap (= absent)
   # Grids each fidelity uses instead of the paper's (config key path -> value). Chosen so that

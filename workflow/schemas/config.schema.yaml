@@ -288,7 +288,13 @@ properties:
         properties:
           candidates: {type: integer, minimum: 0}
           shrink: {type: number, exclusiveMinimum: 0, maximum: 1}
-      candidates_per_chunk: {type: integer, minimum: 1}
+      candidates_per_chunk:
+        type: object
+        additionalProperties: false
+        required: [screen, full]
+        properties:
+          screen: {type: integer, minimum: 1}
+          full: {type: integer, minimum: 1}
       evaluator: {type: string, pattern: "^[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_]*$"}
       discrepancy_cap: {type: number, exclusiveMinimum: 0}
       grids:
