@@ -1,10 +1,6 @@
 # Helpers of the reconstruction search's rules (workflow/rules/search.smk): its configuration
 # checked at start-up, the configuration each job reads, and the chunk files of each stage.
-import copy as _copy
-
-from aeroservo.search import STAGES, n_chunks, resolve_evaluator, evaluator_claim_ids, get_key  # noqa: E402
-from aeroservo.search import validate_search, nested  # noqa: E402
-from snakemake.utils import validate as _validate_schema  # noqa: E402
+from aeroservo.search import STAGES, evaluator_claim_ids, n_chunks, nested, resolve_evaluator, validate_search  # noqa: E402
 
 SEARCH = "results/search"
 SEARCH_SECTION = config["reconstruction_search"]
@@ -20,14 +16,20 @@ def check_search(cfg):
     except ValueError as error:
         raise WorkflowError(f"config: {error}") from None
     # every end of every range (and every choice) must itself be a valid configuration
+    # (one compiled validator: ~0.1 s for every value, where snakemake's validate takes ~1 s)
+    import jsonschema
+    import yaml
+
+    schema = yaml.safe_load(CONFIG_SCHEMA.read_text())
+    validator = jsonschema.validators.validator_for(schema)(schema)
     base = {k: v for k, v in cfg.items() if k != "reconstruction_search"}
     for d in dimensions:
         for value in (d.lo, d.hi) if d.numeric else d.choices:
-            try:
-                _validate_schema(deep_merge(_copy.deepcopy(base), nested({d.key: value})), CONFIG_SCHEMA)
-            except WorkflowError as error:
+            error = jsonschema.exceptions.best_match(validator.iter_errors(deep_merge(base, nested({d.key: value}))))
+            if error is not None:
+                where = ".".join(map(str, error.absolute_path))
                 raise WorkflowError(f"config: reconstruction_search.dimensions.{d.name}: value {value!r} at "
-                                    f"{d.key} is not a valid configuration: {error}") from None
+                                    f"{d.key} is not a valid configuration ({where}: {error.message})")
     return dimensions
 
 
