@@ -13,7 +13,12 @@ import pandas as pd
 
 #: The hidden reconstruction the synthetic "paper" was made from.
 TRUTH = {"body_mass_ratio": 0.5, "actuator_damping": 0.45, "x_beta": 0.03, "speeds_start": 4,
-         "move_a_e": 0.03, "weighting": "seconds"}
+         "move_a_e": 0.03, "weighting": 10.0}
+
+
+def _omega_ref(assumptions):
+    value = assumptions["lqr_weighting"]["value"]
+    return {"seconds": 1.0, "omega_h": 50.0}.get(value, value)
 
 
 def _claims(config):
@@ -23,7 +28,7 @@ def _claims(config):
         ("figA_mass", "figA", "screen", abs(math.log(a["body_mass_ratio"]["value"] / TRUTH["body_mass_ratio"])) / 0.4),
         ("figA_damping", "figA", "screen", abs(a["actuator_damping"]["value"] - TRUTH["actuator_damping"]) / 0.1),
         ("figB_x_beta", "figB", "screen", abs(a["x_beta"]["value"] - TRUTH["x_beta"]) / 0.015),
-        ("figB_weighting", "figB", "screen", 0.0 if a["lqr_weighting"]["value"] == TRUTH["weighting"] else 9.0),
+        ("figB_weighting", "figB", "screen", abs(math.log(_omega_ref(a) / TRUTH["weighting"])) / 0.5),
         ("figC_speeds", "figC", "full", abs(run["speeds"][0] - TRUTH["speeds_start"]) * 1.5),
         ("figC_move", "figC", "full", abs(run["move_limits"]["a_e"] - TRUTH["move_a_e"]) / 0.008),
         ("figD_mass_again", "figD", "full", abs(a["body_mass_ratio"]["value"] - TRUTH["body_mass_ratio"]) / 0.2),

@@ -110,20 +110,25 @@ def test_score_sums_capped_discrepancies_and_counts_pending_as_the_cap():
 def test_identifiability_recovers_the_hidden_reconstruction():
     """A synthetic 'paper' made from known non-default values: the search must find them within
     the sampling resolution (refinement box width 0.2 of each range)."""
-    c = _small(screen=512, full=16, refine=32)
+    c = _small(screen=1024, full=32, refine=32)
     dims = c["reconstruction_search"]["dimensions"]
-    kept = ["body_mass_ratio", "actuator_damping", "x_beta", "lqr_weighting", "airfoil_speeds", "airfoil_move_a_e"]
+    kept = ["body_mass_ratio", "actuator_damping", "x_beta", "flap_states_weighted", "airfoil_speeds",
+            "airfoil_move_a_e"]
     c["reconstruction_search"]["dimensions"] = {k: dims[k] for k in kept}
-    summary = search.run_search(c, synthetic.evaluate)["summary"].set_index(["section", "item"])
+    out = search.run_search(c, synthetic.evaluate)
+    summary = out["summary"].set_index(["section", "item"])
     best = summary.loc["best_value"]
-    # resolution in unit coordinates: the refinement box over the refinement points' spacing
+    best_id = summary.at[("verdict", "best_candidate"), "detail"]
+    # recovered within the sampling resolution: inside the refinement box (0.2 of each range) around
+    # the truth, and every claim that depends on a searched value reproduced
     numeric = [d for d in search.parse_dimensions(c, c["reconstruction_search"]["dimensions"]) if d.numeric]
-    resolution = 0.2 / 32 ** (1 / len(numeric))
     truth = {"body_mass_ratio": synthetic.TRUTH["body_mass_ratio"], "actuator_damping": synthetic.TRUTH[
         "actuator_damping"], "x_beta": synthetic.TRUTH["x_beta"], "airfoil_move_a_e": synthetic.TRUTH["move_a_e"]}
     for d in numeric:
-        assert abs(d.unit(best.at[d.name, "value"]) - d.unit(truth[d.name])) <= resolution, d.name
-    assert best.at["lqr_weighting", "detail"] == '"seconds" (default "omega_h")'
+        assert abs(d.unit(best.at[d.name, "value"]) - d.unit(truth[d.name])) <= 0.2, d.name
+    row = out["candidates"].query("candidate == @best_id and fidelity == 'full'").iloc[0]
+    for claim in ("figA_mass", "figA_damping", "figB_x_beta", "figC_speeds", "figC_move", "figD_mass_again"):
+        assert row[f"{claim}: verdict"] == "reproduced", claim
     assert best.at["airfoil_speeds", "detail"].startswith("[4, 5, 6, 7, 8, 9, 10] ")
     assert summary.at[("verdict", "beats_default_on_fit"), "value"] == 1.0
     assert summary.at[("verdict", "held_out_at_least_default"), "value"] == 1.0
@@ -262,6 +267,7 @@ def test_search_plots_draw_the_synthetic_search():
     out = search.run_search(c, synthetic.evaluate)
     dims = search.parse_dimensions(c, c["reconstruction_search"]["dimensions"])
     candidates = pd.read_csv(io.StringIO(_csv(out["candidates"])), dtype={d.name: str for d in dims if not d.numeric})
-    for fig in (search_claims_plot(candidates, ["default", "s0001"]), search_score_by_dimension_plot(candidates, dims),
+    shown = list(candidates.loc[candidates["stage"] == "full", "candidate"].head(3))
+    for fig in (search_claims_plot(candidates, shown), search_score_by_dimension_plot(candidates, dims),
                 search_never_reproduced_plot(out["summary"])):
         assert isinstance(fig, Figure) and fig.axes

@@ -26,14 +26,14 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from .cases import control_settings, final_design, model_from_config, tailoring_settings
-from .control import closed_loop_boundaries, cost_grid, pole_zero_migration
-from .stability import boundaries_table
+from .cases import control_settings, final_design, grid_values, model_from_config, tailoring_settings
+from .control import closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law, pole_zero_migration
+from .stability import SWEEP_POINTS, boundaries_table
 from .tailoring import tailor
 
-__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "grid_values", "udes_label",
+__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "COST_GRID_FIGURES", "udes_label",
            "open_loop_tables", "cost_grid_table", "open_loop_summary", "closed_loop_tables",
-           "tailoring_history", "pole_zero_table", "tables_at", "claim_tables"]
+           "tailoring_history", "pole_zero_table", "root_locus_table", "tables_at", "claim_tables"]
 
 FIDELITIES = ("screen", "full")
 #: Tailoring histories by run (``tailoring.<run>`` in the config).
@@ -42,12 +42,6 @@ HISTORY_TABLES = {"airfoil": "fig07_airfoil_history.csv", "aircraft": "fig10_air
 FINAL_DESIGN_TABLES = ("fig08_poles_zeros.csv", "fig12_poles_zeros.csv")
 #: Which model each cost grid is of (``cost_grid.<model>``), by figure.
 COST_GRID_FIGURES = {"fig03": "aircraft", "fig05": "airfoil"}
-
-
-def grid_values(spec) -> np.ndarray:
-    """``numpy.linspace`` from a config grid ``{start, stop, num}``, rounded to 12 digits so
-    grid values print exactly (e.g. -0.4, not -0.39999999999999997) [same unit as the spec]."""
-    return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)
 
 
 def udes_label(U_des: float) -> str:
@@ -59,7 +53,8 @@ def _kind(aircraft) -> str:
     return "airfoil" if aircraft is None else "aircraft"
 
 
-def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircraft: Mapping | None = None):
+def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircraft: Mapping | None = None, *,
+                     sweep_points: int = SWEEP_POINTS):
     """Open-loop crossings and boundaries over ``grid["a_e"]`` (Figs. 2 and 6).
 
     Parameters
@@ -68,6 +63,8 @@ def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, airc
         ``a_e`` grid spec [-], ``U_max`` [-], and for the aircraft ``tail_ratio`` (list of b_t/b [-]).
     airfoil, assumptions, aircraft : mapping
         Config sections; ``aircraft`` None means the airfoil alone.
+    sweep_points : int
+        Points of the cross-checking sweep of each model (config ``stability.sweep_points``).
 
     Returns
     -------
@@ -82,7 +79,7 @@ def open_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, airc
     else:
         cases = [{"a_e [-]": float(x)} for x in a_e]
         models = [model_from_config("airfoil", airfoil, None, assumptions, a_e=c["a_e [-]"]) for c in cases]
-    return boundaries_table(models, cases, grid["U_max"])
+    return boundaries_table(models, cases, grid["U_max"], sweep_points=sweep_points)
 
 
 def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mapping | None, assumptions: Mapping,
@@ -94,6 +91,8 @@ def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mappi
     grid : mapping
         ``a_e`` and ``U_des`` grid specs [-], ``tail_ratio`` [-] for the aircraft.
     model : {"airfoil", "aircraft"}
+    airfoil, aircraft, assumptions, control : mapping
+        Config sections (``aircraft`` is not used for the airfoil's grid and may be None).
     rows : sequence of int, optional
         Indices of the a_e rows to solve (one chunk of the grid); default all. Each row is
         solved on its own, so chunks concatenate to the whole grid bit for bit.
@@ -109,29 +108,60 @@ def cost_grid_table(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mappi
     a_e = grid_values(grid["a_e"])
     if rows is not None:
         a_e = a_e[np.asarray(rows, dtype=int)]
-    settings = control_settings(control, assumptions)
-    return cost_grid(base, a_e, grid_values(grid["U_des"]), settings["Q"], settings["R"], X0=settings["X0"],
-                     weighting=settings["weighting"], workers=workers).frame()
+    return cost_grid(base, a_e, grid_values(grid["U_des"]), **control_settings(control, assumptions),
+                     workers=workers).frame()
 
 
 def open_loop_summary(grid: Mapping, model: str, airfoil: Mapping, aircraft: Mapping | None,
-                      assumptions: Mapping) -> pd.DataFrame:
+                      assumptions: Mapping, *, sweep_points: int = SWEEP_POINTS) -> pd.DataFrame:
     """Open-loop boundaries of a cost grid's model over its a_e rows, up to its largest U_des
-    (drawn over Figs. 3 and 5)."""
+    (drawn over Figs. 3 and 5).
+
+    Parameters
+    ----------
+    grid, model, airfoil, aircraft, assumptions
+        As for :func:`cost_grid_table`.
+    sweep_points : int
+        As for :func:`open_loop_tables`.
+
+    Returns
+    -------
+    DataFrame
+        The summary table of :func:`aeroservo.stability.boundaries_table`.
+    """
     base = model_from_config(model, airfoil, aircraft, assumptions, tail_ratio=grid.get("tail_ratio"))
     a_e = grid_values(grid["a_e"])
     _, boundaries = boundaries_table([base.with_(a_e=float(x)) for x in a_e], [{"a_e [-]": float(x)} for x in a_e],
-                                     float(grid_values(grid["U_des"]).max()))
+                                     float(grid_values(grid["U_des"]).max()), sweep_points=sweep_points)
     return boundaries
 
 
-def closed_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping, U_des: float):
+def closed_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping, U_des: float, *,
+                       sweep_points: int = SWEEP_POINTS):
     """Airfoil closed-loop crossings and boundaries over ``grid["a_e"]``, the law designed at
-    ``U_des`` [-] held fixed (Fig. 6); as :func:`aeroservo.control.closed_loop_boundaries`."""
+    ``U_des`` held fixed (Fig. 6).
+
+    Parameters
+    ----------
+    grid : mapping
+        The ``closed_loop`` config section: ``a_e`` grid spec [-], ``U_max`` [-].
+    airfoil, assumptions, control : mapping
+        Config sections.
+    U_des : float
+        Design airspeed of every law [-].
+    sweep_points : int
+        As for :func:`open_loop_tables`.
+
+    Returns
+    -------
+    crossings, boundaries : DataFrame
+        As :func:`aeroservo.control.closed_loop_boundaries`.
+    """
     a_e = grid_values(grid["a_e"])
     models = [model_from_config("airfoil", airfoil, None, assumptions, a_e=float(x)) for x in a_e]
     labels = [{"a_e [-]": float(x)} for x in a_e]
-    return closed_loop_boundaries(models, labels, float(U_des), grid["U_max"], **control_settings(control, assumptions))
+    return closed_loop_boundaries(models, labels, float(U_des), grid["U_max"], **control_settings(control, assumptions),
+                                  sweep_points=sweep_points)
 
 
 def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
@@ -143,6 +173,8 @@ def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, cont
     ----------
     run : mapping
         A ``tailoring.<run>`` config entry (``design0``, ``settings``, ``tail_ratio``).
+    airfoil, assumptions, control, aircraft : mapping
+        Config sections; ``aircraft`` None for the airfoil's run.
     max_cycles : int, optional
         Overrides ``run["settings"]["max_cycles"]``; 0 evaluates the initial design only.
     """
@@ -183,6 +215,8 @@ def pole_zero_table(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircr
     grid : mapping
         ``U`` grid spec [-], ``outputs`` (channel names); without ``run``, ``a_e`` (list of
         [-] or ``"final"``) and ``tail_ratio`` [-].
+    airfoil, assumptions, aircraft : mapping
+        Config sections; ``aircraft`` None for the airfoil.
     run : mapping, optional
         A ``tailoring.<run>`` entry: the table is of that run's final structure (Fig. 12).
     history : DataFrame, optional
@@ -204,6 +238,42 @@ def pole_zero_table(grid: Mapping, airfoil: Mapping, assumptions: Mapping, aircr
     return pd.concat(frames, ignore_index=True)
 
 
+def root_locus_table(run: Mapping, U: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
+                     history: pd.DataFrame, aircraft: Mapping | None = None):
+    """Closed-loop velocity root loci of a tailoring run's initial and final designs (Figs. 9, 13).
+
+    Parameters
+    ----------
+    run : mapping
+        A ``tailoring.<run>`` entry (``design0``, ``tail_ratio``).
+    U : mapping
+        Airspeed grid spec [-].
+    airfoil, assumptions, control, aircraft : mapping
+        Config sections; ``aircraft`` None for the airfoil's run.
+    history : DataFrame
+        The run's history (its last row is the final design).
+
+    Returns
+    -------
+    frame : DataFrame
+        :func:`aeroservo.control.closed_loop_root_locus` with ``design`` first, for each
+        design whose law is usable.
+    laws : dict of str to LQRDesign
+        The law of each design (``"initial"``, ``"final"``), usable or not.
+    """
+    model = model_from_config(_kind(aircraft), airfoil, aircraft, assumptions, tail_ratio=run.get("tail_ratio"))
+    settings = control_settings(control, assumptions)
+    designs = {"initial": dict(run["design0"]), "final": final_design(history, list(run["design0"]))}
+    frames, laws = [], {}
+    for label, design in designs.items():
+        designed, laws[label] = design_law(model, design, settings["Q"], settings["R"], weighting=settings["weighting"])
+        if laws[label].ok:
+            frame = closed_loop_root_locus(designed, laws[label].G, grid_values(U))
+            frame.insert(0, "design", f"{label}: " + ", ".join(f"{k} = {v:.4g}" for k, v in design.items()))
+            frames.append(frame)
+    return pd.concat(frames, ignore_index=True), laws
+
+
 def _check_fidelity(fidelity: str) -> None:
     if fidelity not in FIDELITIES:
         raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
@@ -215,7 +285,19 @@ def _closed_loop_names(config: Mapping) -> list[str]:
 
 
 def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
-    """Names of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them)."""
+    """Names of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them).
+
+    Parameters
+    ----------
+    config : mapping
+        A whole configuration (its ``closed_loop.U_des`` names the Fig. 6 tables).
+    fidelity : {"screen", "full"}
+
+    Returns
+    -------
+    tuple of str
+        Sorted file names.
+    """
     _check_fidelity(fidelity)
     names = ["fig02_crossings.csv", "fig02_boundaries.csv", "fig06_open_loop_crossings.csv",
              "fig06_open_loop_boundaries.csv", "fig04_poles_zeros.csv", *_closed_loop_names(config),
@@ -246,17 +328,20 @@ def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFr
     _check_fidelity(fidelity)
     c = config
     sections = {"airfoil": c["airfoil"], "assumptions": c["assumptions"]}
+    sweep = {"sweep_points": c["stability"]["sweep_points"]}
     out = {}
     out["fig02_crossings.csv"], out["fig02_boundaries.csv"] = open_loop_tables(
-        c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections)
+        c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections, **sweep)
     out["fig06_open_loop_crossings.csv"], out["fig06_open_loop_boundaries.csv"] = open_loop_tables(
-        c["open_loop"]["airfoil"], **sections)
+        c["open_loop"]["airfoil"], **sections, **sweep)
     for fig, model in COST_GRID_FIGURES.items():
         grid = c["cost_grid"][model]
         out[f"{fig}_cost.csv"] = cost_grid_table(grid, model, aircraft=c["aircraft"], control=c["control"], **sections)
-        out[f"{fig}_open_loop_boundaries.csv"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections)
+        out[f"{fig}_open_loop_boundaries.csv"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections,
+                                                                   **sweep)
     for U_des in c["closed_loop"]["U_des"]:
-        crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections)
+        crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections,
+                                                   **sweep)
         out[f"fig06_closed_loop_udes{udes_label(U_des)}_crossings.csv"] = crossings
         out[f"fig06_closed_loop_udes{udes_label(U_des)}_boundaries.csv"] = boundaries
     out["fig04_poles_zeros.csv"] = pole_zero_table(c["pole_zero"]["aircraft"], aircraft=c["aircraft"], **sections)

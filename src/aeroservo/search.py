@@ -66,6 +66,9 @@ class Dimension:
         The values of a discrete dimension (any YAML values, e.g. lists of speeds).
     source : str
         Why this range.
+    aliases : tuple of (str, float)
+        Named values of a numeric key and their numbers (``lqr_weighting``'s ``"omega_h"`` = 50),
+        so that a configuration holding a name (today's default) has a place on the range.
     """
 
     name: str
@@ -75,6 +78,15 @@ class Dimension:
     scale: str | None = None
     choices: tuple | None = None
     source: str = ""
+    aliases: tuple = ()
+
+    def number(self, value) -> float:
+        """A numeric dimension's value as a number (a named value through :attr:`aliases`)."""
+        names = dict(self.aliases)
+        if isinstance(value, str) and value not in names:
+            raise ValueError(f"reconstruction_search.dimensions.{self.name}: value {value!r} at {self.key} is "
+                             f"neither a number nor one of its aliases {sorted(names)}")
+        return float(names.get(value, value))
 
     @property
     def numeric(self) -> bool:
@@ -95,8 +107,8 @@ class Dimension:
             text = encode(value)
             return (texts.index(text) + 0.5) / len(texts) if text in texts else math.nan
         if self.scale == "log":
-            return math.log(float(value) / self.lo) / math.log(self.hi / self.lo)
-        return (float(value) - self.lo) / (self.hi - self.lo)
+            return math.log(self.number(value) / self.lo) / math.log(self.hi / self.lo)
+        return (self.number(value) - self.lo) / (self.hi - self.lo)
 
 
 def encode(value) -> str:
@@ -106,7 +118,7 @@ def encode(value) -> str:
 
 def _cell(dimension: Dimension, value):
     """A value as stored in a candidate table: a float, or a choice's JSON text."""
-    return float(value) if dimension.numeric else encode(value)
+    return dimension.number(value) if dimension.numeric else encode(value)
 
 
 def _uncell(dimension: Dimension, cell):
@@ -168,7 +180,8 @@ def _parse_dimension(config: Mapping, name: str, spec: Mapping) -> Dimension:
         raise ValueError(f"{where}: range [{lo}, {hi}] needs finite lo < hi")
     if scale == "log" and lo <= 0:
         raise ValueError(f"{where}: log range [{lo}, {hi}] needs lo > 0")
-    return Dimension(name, key, lo, hi, scale, source=spec.get("source", ""))
+    aliases = tuple(sorted((str(k), float(v)) for k, v in (spec.get("aliases") or {}).items()))
+    return Dimension(name, key, lo, hi, scale, source=spec.get("source", ""), aliases=aliases)
 
 
 def parse_dimensions(config: Mapping, dimensions: Mapping[str, Mapping]) -> tuple[Dimension, ...]:

@@ -29,6 +29,7 @@ assumptions:
     value: -0.025
     alternatives: [0.025]
     field: airfoil.x_beta
+    range: {min: -0.05, max: 0.05, source: "both printed signs of Karpel's |x_beta| = 0.025, to twice its size (issue 9's probe)"}
     source: "Karpel, NASA CR-3482 (1981), Table 1 lists x_beta = -0.025; one secondary source prints +0.025."
     confidence: medium
   stiffness_convention:
@@ -41,6 +42,7 @@ assumptions:
     value: 0.7
     alternatives: [0.3, 1.0]
     field: airfoil.actuator_damping
+    range: {min: 0.3, max: 1.0, source: "the alternatives considered: lightly damped 0.3 to critically damped 1.0 (Eq. 5 fixes only the 300 rad/s frequency)"}
     source: "Not stated; Eq. 5 only fixes the 300 rad/s frequency. Must be > 0 so that open-loop actuator poles are off the imaginary axis; it barely changes the LQR cost (notes section 3)."
     confidence: low
   time_unit:
@@ -65,6 +67,7 @@ assumptions:
     value: 1.0
     alternatives: [0.5, 2.0, 5.0]
     field: aircraft.body_mass_ratio
+    range: {min: 0.1, max: 10.0, source: "not stated; a decade either side of the natural reading 1, the wing's own mass (issue 9's probe)"}
     source: "Not stated; the paper gives only the radius of gyration 10. Equal to the wing mass is the natural reading (notes section 6)."
     confidence: low
   tail_aerodynamics:
@@ -74,9 +77,10 @@ assumptions:
     source: "Paper reuses the three-DOF loads with a scaling factor; read here as a Theodorsen section of semichord b_t with its own Wagner lag states, loads about its mid-chord at x_tail."
     confidence: medium
   lqr_weighting:
-    value: omega_h
+    value: omega_h         # or a time scale omega_ref [rad/s]: seconds = 1, omega_h = airfoil.omega_h
     alternatives: [seconds]
     field: control.weighting
+    range: {min: 1.0, max: 300.0, source: "issue 9: from 1 rad/s (seconds) to omega_beta = 300 rad/s, the section's fastest frequency; the paper states no unit for Q = I, R = 1 (paper/model.md, the weighting conventions)"}
     source: "Paper: Q = I, R = 1 without units. Read in time omega_h t (rates divided by omega_h, cost integrated over omega_h t, X0 in the same units), the closed loop designed at 6 extends the airfoil's envelope near a_e = -0.2 and the aircraft's cost map has a second ridge at U_des 7-8, as the paper says; read in seconds, neither happens (see the weighting study in the README)."
     confidence: medium
   tailoring_objective_rule:
@@ -85,12 +89,35 @@ assumptions:
     field: tailoring.objective_rule
     source: "Paper: the objective speed is the lowest selected speed at which the system is unstable, judged by F_s > 0 (which Eq. 16 admits is not always right). 'index' takes F_s >= 0 literally; 'unstable' needs an unstable eigenvalue at U_j; 'interval' (default) takes U_j when the closed loop is unstable anywhere in (U_j-1, U_j], so a flutter hump between the integer speeds (onset 6.35, recovery 6.76 at the start) makes 7 the first objective, as in the paper, and a stable speed with a spuriously positive F_s never becomes the objective."
     confidence: medium
+  flap_states_weighted:
+    value: true
+    alternatives: [false]
+    field: control.Q
+    source: "Paper: X holds the control surface deflections and rates, and C is the identity with zeros on the aerodynamic states only, so Q = I weighs beta and beta_dot; since C only picks which states enter J, the actuator states could as well have been left out. false sets Q = 0 on outputs beta and beta_dot, on top of control.Q (issue 9's probe: then the aircraft's initial design is unstable at 4 and 5)."
+    confidence: medium
+  initial_rate_units:
+    value: weighting
+    alternatives: [rad_per_s]
+    field: control.x0_rates
+    source: "Paper (Eq. 10): alpha_e(0) = 0.1745 rad, alpha_e_dot(0) = -0.07635 rad/s. 'weighting' reads the rate per unit of the LQR weighting's time omega_ref t (with omega_h, -3.8 rad/s), consistent with Q and R; 'rad_per_s' takes the printed unit literally and divides the rate by omega_ref."
+    confidence: low
+  tail_load_scaling:
+    value: tail_section
+    alternatives: []
+    field: null            # fixed in the model; documented here
+    source: "Paper: the four-DOF model reuses the three-DOF loads through a scaling factor plus load and coordinate transformations, detailed only in its Ref. 9 (not available). Read as the tail being a Theodorsen section of semichord b_t (lift scaled by b_t/b, moment by (b_t/b)^2, its own reduced time). Only Fig. 2 has a tail (b_t/b = 0 in Figs. 3, 4 and both runs) and there b_t/b is the swept axis, so another factor relabels that axis; tail_aerodynamics holds the open alternative (quasi-steady)."
+    confidence: medium
   wing_coordinates:
     value: relative
     alternatives: []
     field: null            # fixed in the model; documented here
     source: "Wing plunge h and pitch alpha_e are measured relative to the fuselage (the springs act on them); absolute plunge h + (x_bar + a_e) theta, pitch theta + alpha_e."
     confidence: medium
+
+# Every set of crossings is cross-checked against the count of unstable eigenvalues on a sweep
+# of this many airspeeds (aeroservo.stability); a search may coarsen it for screening.
+stability:
+  sweep_points: 400
 
 # Open-loop stability boundaries.
 open_loop:
@@ -214,27 +241,28 @@ reconstruction_search:
   # Grids each fidelity uses instead of the paper's (config key path -> value). Chosen so that
   # every a_e and speed a claim names (-0.4, 0, 5.5, 6, 7 ...) stays a grid point.
   grids:
-    screen:
-      open_loop.aircraft.a_e.num: 17          # a_e step 0.05
+    screen:                   # tests/benchmarks/bench_products.py's screen preset: every screen verdict of
+      stability.sweep_points: 40                       # the default configuration survives it
+      open_loop.aircraft.a_e.num: 21                   # a_e step 0.04
       open_loop.aircraft.tail_ratio: [0.0, 1.0, 3.0]   # no tail, a middle one, the largest
-      open_loop.airfoil.a_e.num: 17
-      cost_grid.aircraft.a_e.num: 17
-      cost_grid.aircraft.U_des.num: 19        # U_des step 0.5
-      cost_grid.airfoil.a_e.num: 17
-      cost_grid.airfoil.U_des.num: 19
-      closed_loop.a_e.num: 17
-      pole_zero.aircraft.U.num: 16            # U step 0.5
-      pole_zero.airfoil.U.num: 18
-    full:
-      open_loop.aircraft.a_e.num: 41
-      open_loop.airfoil.a_e.num: 41
+      open_loop.airfoil.a_e.num: 21
+      cost_grid.aircraft.a_e.num: 21
+      cost_grid.aircraft.U_des.num: 37                 # U_des step 0.25
+      cost_grid.airfoil.a_e.num: 21
+      cost_grid.airfoil.U_des.num: 37
+      closed_loop.a_e.num: 21
+      pole_zero.aircraft.U.num: 16                     # U step 0.5
+    full:                     # the same grids; the full level adds the tailoring runs
+      stability.sweep_points: 40
+      open_loop.aircraft.a_e.num: 21
+      open_loop.aircraft.tail_ratio: [0.0, 1.0, 3.0]
+      open_loop.airfoil.a_e.num: 21
       cost_grid.aircraft.a_e.num: 21
       cost_grid.aircraft.U_des.num: 37
       cost_grid.airfoil.a_e.num: 21
       cost_grid.airfoil.U_des.num: 37
-      closed_loop.a_e.num: 41
+      closed_loop.a_e.num: 21
       pole_zero.aircraft.U.num: 16
-      pole_zero.airfoil.U.num: 18
       tailoring.pole_zero_aircraft.U.num: 16
   # Fixed before any search was run. Rule: for every figure with two or more claims, hold out
   # its last claim in paper/claims.csv order (the order the paper makes them in); every other
@@ -253,8 +281,10 @@ reconstruction_search:
   dimensions:
     lqr_weighting:
       key: assumptions.lqr_weighting.value
-      choices: [omega_h, seconds]
-      source: "Paper: Q = I, R = 1 without units; the two readings of assumptions.lqr_weighting."
+      range: [1.0, 300.0]       # omega_ref [rad/s]: 1 = seconds, 50 = omega_h (today), 300 = omega_beta
+      scale: log
+      aliases: {seconds: 1.0, omega_h: 50.0}   # the assumption's names (omega_h = airfoil.omega_h)
+      source: "Paper: Q = I, R = 1 without units; rates divided by omega_ref and cost over omega_ref t, from seconds to the actuator frequency (issue 9)."
     body_mass_ratio:
       key: assumptions.body_mass_ratio.value
       range: [0.1, 10.0]
@@ -271,9 +301,13 @@ reconstruction_search:
       scale: linear
       source: "Karpel's -0.025 and the secondary +0.025, doubled either way: sign and size are both open."
     flap_states_weighted:
-      key: control.Q
-      choices: [{}, {beta: 0.0, beta_dot: 0.0}]
+      key: assumptions.flap_states_weighted.value
+      choices: [true, false]
       source: "The paper's X includes control deflections and rates; its C (identity with zeros on the lag states) leaves open whether Q weighs beta and beta_dot."
+    x0_rate_reading:
+      key: assumptions.initial_rate_units.value
+      choices: [weighting, rad_per_s]
+      source: "The paper gives alpha_e_dot(0) = -0.07635 rad/s; it may be meant per omega_ref t (in the weighting's time) or in rad/s."
     stability_index_time:
       key: assumptions.time_unit.value
       choices: [seconds, omega_h]
@@ -328,18 +362,5 @@ reconstruction_search:
       key: tailoring.aircraft.settings.speeds
       choices: [[2, 3, 4, 5, 6, 7, 8, 9, 10], [3, 4, 5, 6, 7, 8, 9, 10], [4, 5, 6, 7, 8, 9, 10]]
       source: "Issue 9's probe: the paper's aircraft story (divergent to 5, stable at 6, flutter at 7) needs the run's speeds to start at 4; the paper never lists them."
-    # To enable after the tables branch lands (their keys/values do not exist yet):
-    # lqr_weighting:              # replaces the two-choice entry above
-    #   key: assumptions.lqr_weighting.value
-    #   range: [1.0, 300.0]       # 1 rad/s (seconds) to omega_beta
-    #   scale: log
-    #   source: "Rates divided by omega_ref, cost over omega_ref t; from seconds to the actuator frequency."
-    # x0_rate_reading:
-    #   key: assumptions.x0_rate.value
-    #   choices: [rad_per_s, per_omega_ref]
-    #   source: "The paper gives alpha_e_dot(0) = -0.07635 rad/s; it may be read per omega_ref t."
-    # tail_load_scaling:
-    #   key: assumptions.tail_load_scaling.value
-    #   range: [0.5, 2.0]
-    #   scale: log
-    #   source: "The paper applies an unstated scaling factor to the three-DOF loads for the four-DOF model."
+    # tail_load_scaling (the paper's "scaling factor" on the three-DOF loads) is fixed in the model
+    # (assumptions.tail_load_scaling has no alternatives), so it is not a dimension yet.
