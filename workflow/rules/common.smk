@@ -53,6 +53,7 @@ def quote_script_interpreter():
 quote_script_interpreter()
 
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, check_assumption_ranges, tailoring_settings  # noqa: E402
+from aeroservo.search import deep_merge  # noqa: E402 - one definition, shared with the search
 from aeroservo.tailoring import validate_settings  # noqa: E402
 from aeroservo.products import COST_GRID_FIGURES, udes_label  # noqa: E402
 from config_checks import ConfigError, check_config, load_yaml  # noqa: E402 (workflow/scripts)
@@ -86,14 +87,6 @@ def check_models(cfg, where):
                 raise ValueError(f"tailoring.{run}: {error}") from None
     except (ValueError, TypeError) as error:
         raise WorkflowError(f"{where}: invalid model configuration: {error}") from None
-
-
-def deep_merge(base, overrides):
-    """``base`` with ``overrides`` applied key by key (mappings merged, everything else replaced)."""
-    out = dict(base)
-    for key, value in overrides.items():
-        out[key] = deep_merge(base[key], value) if isinstance(value, dict) and isinstance(base.get(key), dict) else value
-    return out
 
 
 def study_files():

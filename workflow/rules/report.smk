@@ -62,6 +62,7 @@ rule report:
         sweep="results/data/assumption_sweep.csv",
         sweep_png="results/figures/assumption_sweep.png",
         exact_flutter="results/data/fig06_exact_flutter.csv",
+        search_summary="results/reference/search/summary.csv",  # read by the notebook at its default path
         lock="environment.lock",
         images=REPORT_FIGURES,
         rulegraph=rules.rulegraph.output.png,
