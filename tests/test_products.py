@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo import claims, products
+from aeroservo import claims, evaluation, products
 from aeroservo.verify import compare_table, report_passed, validate_tolerances
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -53,13 +53,13 @@ def _coarse(points: int = 11) -> dict:
 
 @pytest.fixture(scope="module")
 def screen():
-    return products.claim_tables(_coarse(), "screen")
+    return evaluation.claim_tables(_coarse(), "screen")
 
 
 def test_screen_makes_the_screen_tables_only(screen):
-    assert tuple(sorted(screen)) == products.tables_at(_coarse(), "screen")
-    assert not set(screen) & set(products.FINAL_DESIGN_TABLES)
-    for name in products.HISTORY_TABLES.values():
+    assert tuple(sorted(screen)) == evaluation.tables_at(_coarse(), "screen")
+    assert not set(screen) & set(evaluation.FINAL_DESIGN_TABLES)
+    for name in evaluation.HISTORY_TABLES.values():
         assert list(screen[name]["cycle"]) == [0] and screen[name]["stop_reason"].iloc[0] == "max_cycles"
     assert len(screen["fig03_cost.csv"]) == 11 * 11  # grid sizes come from the config
 
@@ -80,8 +80,8 @@ def test_cost_grid_rows_match_the_reference():
 
 
 def test_initial_design_row_matches_the_reference_history():
-    name = products.HISTORY_TABLES["airfoil"]
-    first = products.tailoring_history(CONFIG["tailoring"]["airfoil"], CONFIG["airfoil"], CONFIG["assumptions"],
+    name = evaluation.HISTORY_TABLES["airfoil"]
+    first = evaluation.tailoring_history(CONFIG["tailoring"]["airfoil"], CONFIG["airfoil"], CONFIG["assumptions"],
                                        CONFIG["control"], max_cycles=0)
     reference = _reference(name).iloc[[0]]
     # achieved_* is measured at the next cycle, which a run of max_cycles = 0 does not have
@@ -99,12 +99,12 @@ def test_open_loop_airfoil_matches_the_reference():
 
 def test_bad_fidelity_is_named():
     with pytest.raises(ValueError, match="fidelity = 'medium'"):
-        products.claim_tables(CONFIG, "medium")
+        evaluation.claim_tables(CONFIG, "medium")
 
 
 @pytest.mark.slow
 def test_full_tables_reproduce_the_references():
-    tables = products.claim_tables(CONFIG, "full")
-    assert set(tables) == set(products.tables_at(CONFIG, "full")) >= set(claims.source_files())
+    tables = evaluation.claim_tables(CONFIG, "full")
+    assert set(tables) == set(evaluation.tables_at(CONFIG, "full")) >= set(claims.source_files())
     for name, frame in tables.items():
         _assert_matches(name, frame, _reference(name))

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from aeroservo import claims
-from aeroservo.products import FINAL_DESIGN_TABLES, HISTORY_TABLES
+from aeroservo.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference" / "data"

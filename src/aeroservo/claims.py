@@ -199,7 +199,7 @@ def source_files() -> list[str]:
 
 
 def claims_at(fidelity: str) -> tuple[str, ...]:
-    """Ids of the claims the tables of ``fidelity`` decide (:func:`aeroservo.products.claim_tables`).
+    """Ids of the claims the tables of ``fidelity`` decide (:func:`aeroservo.evaluation.claim_tables`).
 
     Derived from what each check reads: at ``"screen"`` no table made from a tailoring run's
     final design, and of the tailoring histories cycle 0 only (:attr:`Claim.initial_cycle_only`).
@@ -213,7 +213,7 @@ def claims_at(fidelity: str) -> tuple[str, ...]:
     tuple of str
         In registry order (that of ``paper/claims.csv``).
     """
-    from .products import FIDELITIES, FINAL_DESIGN_TABLES, HISTORY_TABLES
+    from .evaluation import FIDELITIES, FINAL_DESIGN_TABLES, HISTORY_TABLES
 
     if fidelity not in FIDELITIES:
         raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
@@ -1255,7 +1255,7 @@ def score_claims(tables: Mapping[str, pd.DataFrame | None], context: Mapping, id
     Parameters
     ----------
     tables : mapping of str to DataFrame or None
-        Tables by file name (as :func:`aeroservo.products.claim_tables` makes them); a missing
+        Tables by file name (as :func:`aeroservo.evaluation.claim_tables` makes them); a missing
         one makes its claims ``pending``.
     context : mapping
         See :func:`check_claim`.

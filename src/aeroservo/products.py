@@ -2,22 +2,14 @@
 
 One builder per table family; each takes the configuration *sections* it needs, named as the
 rule's ``params`` (``grid``, ``airfoil``, ``aircraft``, ``assumptions``, ``control``, ``run``),
-so that a rule script calls it with its params and :func:`claim_tables` calls it with the
-sections of a whole configuration: one definition of each table, whether it is written to
-``results/data/`` or scored in memory by :func:`aeroservo.claims.score_claims`.
+so that a rule script calls it with its params and :func:`aeroservo.evaluation.claim_tables`
+calls it with the sections of a whole configuration: one definition of each table, whether it is
+written to ``results/data/`` or scored in memory by :func:`aeroservo.claims.score_claims`.
+The tailoring histories (which need the design cycle) are built in :mod:`aeroservo.evaluation`,
+so that the tables here do not depend on the tailoring code.
 
 Pure: mappings in, DataFrames out, no file I/O. Table keys are the file names under
 ``results/data/`` because :mod:`aeroservo.claims` reads its tables by those names.
-
-Fidelities (:data:`FIDELITIES`):
-
-``"screen"``
-    every table that needs no tailoring cycles; the two tailoring histories are still made,
-    with ``max_cycles = 0`` (the initial design evaluated, one row), so that claims reading
-    cycle 0 only can be decided. Tables made from a run's *final* design
-    (:data:`FINAL_DESIGN_TABLES`) are left out.
-``"full"``
-    every table the claims read, both tailoring runs complete.
 """
 from __future__ import annotations
 
@@ -27,20 +19,13 @@ from decimal import Decimal
 import numpy as np
 import pandas as pd
 
-from .cases import control_settings, final_design, grid_values, model_from_config, tailoring_settings
+from .cases import control_settings, final_design, grid_values, model_from_config
 from .control import closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law, pole_zero_migration
 from .stability import SWEEP_POINTS, boundaries_table
-from .tailoring import tailor
 
-__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "COST_GRID_FIGURES", "udes_label",
-           "open_loop_tables", "cost_grid_table", "open_loop_summary", "closed_loop_tables",
-           "tailoring_history", "pole_zero_table", "root_locus_table", "tables_at", "claim_tables"]
+__all__ = ["COST_GRID_FIGURES", "udes_label", "open_loop_tables", "cost_grid_table", "open_loop_summary",
+           "closed_loop_tables", "pole_zero_table", "root_locus_table"]
 
-FIDELITIES = ("screen", "full")
-#: Tailoring histories by run (``tailoring.<run>`` in the config).
-HISTORY_TABLES = {"airfoil": "fig07_airfoil_history.csv", "aircraft": "fig10_aircraft_history.csv"}
-#: Tables made from the final design of a tailoring run (not made at the screen fidelity).
-FINAL_DESIGN_TABLES = ("fig08_poles_zeros.csv", "fig12_poles_zeros.csv")
 #: Which model each cost grid is of (``cost_grid.<model>``), by figure.
 COST_GRID_FIGURES = {"fig03": "aircraft", "fig05": "airfoil"}
 
@@ -168,31 +153,6 @@ def closed_loop_tables(grid: Mapping, airfoil: Mapping, assumptions: Mapping, co
                                   sweep_points=sweep_points)
 
 
-def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
-                      aircraft: Mapping | None = None, *, max_cycles: int | None = None) -> pd.DataFrame:
-    """One tailoring run's history (Figs. 7, 10, 11), one row per cycle, the stop reason on
-    the last row.
-
-    Parameters
-    ----------
-    run : mapping
-        A ``tailoring.<run>`` config entry (``design0``, ``settings``, ``tail_ratio``).
-    airfoil, assumptions, control, aircraft : mapping
-        Config sections; ``aircraft`` None for the airfoil's run.
-    max_cycles : int, optional
-        Overrides ``run["settings"]["max_cycles"]``; 0 evaluates the initial design only.
-    """
-    model = model_from_config(_kind(aircraft), airfoil, aircraft, assumptions, tail_ratio=run.get("tail_ratio"))
-    settings = tailoring_settings(run, control, assumptions, model)
-    if max_cycles is not None:
-        settings["max_cycles"] = int(max_cycles)
-    result = tailor(model, run["design0"], settings)
-    history = result.history.copy()
-    history["stop_reason"] = ""
-    history.loc[history.index[-1], "stop_reason"] = result.stop_reason
-    return history
-
-
 def _pole_zero_structures(grid, run, history):
     """(label, structure) pairs: Fig. 12 the run's final structure; Figs. 4, 8 the grid's
     a_e values, ``"final"`` standing for the history's final a_e."""
@@ -276,87 +236,3 @@ def root_locus_table(run: Mapping, U: Mapping, airfoil: Mapping, assumptions: Ma
             frame.insert(0, "design", f"{label}: " + ", ".join(f"{k} = {v:.4g}" for k, v in design.items()))
             frames.append(frame)
     return pd.concat(frames, ignore_index=True), laws
-
-
-def _check_fidelity(fidelity: str) -> None:
-    if fidelity not in FIDELITIES:
-        raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
-
-
-def _closed_loop_names(config: Mapping) -> list[str]:
-    return [f"fig06_closed_loop_udes{udes_label(U)}_{t}.csv" for U in config["closed_loop"]["U_des"]
-            for t in ("crossings", "boundaries")]
-
-
-def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
-    """Names of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them).
-
-    Parameters
-    ----------
-    config : mapping
-        A whole configuration (its ``closed_loop.U_des`` names the Fig. 6 tables).
-    fidelity : {"screen", "full"}
-
-    Returns
-    -------
-    tuple of str
-        Sorted file names.
-    """
-    _check_fidelity(fidelity)
-    names = ["fig02_crossings.csv", "fig02_boundaries.csv", "fig06_open_loop_crossings.csv",
-             "fig06_open_loop_boundaries.csv", "fig04_poles_zeros.csv", *_closed_loop_names(config),
-             *HISTORY_TABLES.values()]
-    names += [f"{fig}_{t}.csv" for fig in COST_GRID_FIGURES for t in ("cost", "open_loop_boundaries")]
-    if fidelity == "full":
-        names += list(FINAL_DESIGN_TABLES)
-    return tuple(sorted(names))
-
-
-def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFrame]:
-    """Every table the claims decidable at ``fidelity`` read, computed in-process.
-
-    Parameters
-    ----------
-    config : mapping
-        A whole (validated) configuration, as ``workflow/config/config.yaml``. Grid sizes are
-        read from it; coarsen a screen by overriding its grid keys.
-    fidelity : {"screen", "full"}
-        See the module docstring.
-
-    Returns
-    -------
-    dict of str to DataFrame
-        Keyed by file name, exactly as :mod:`aeroservo.claims` reads them; the keys are
-        :func:`tables_at`.
-    """
-    _check_fidelity(fidelity)
-    c = config
-    sections = {"airfoil": c["airfoil"], "assumptions": c["assumptions"]}
-    sweep = {"sweep_points": c["stability"]["sweep_points"]}
-    out = {}
-    out["fig02_crossings.csv"], out["fig02_boundaries.csv"] = open_loop_tables(
-        c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections, **sweep)
-    out["fig06_open_loop_crossings.csv"], out["fig06_open_loop_boundaries.csv"] = open_loop_tables(
-        c["open_loop"]["airfoil"], **sections, **sweep)
-    for fig, model in COST_GRID_FIGURES.items():
-        grid = c["cost_grid"][model]
-        out[f"{fig}_cost.csv"] = cost_grid_table(grid, model, aircraft=c["aircraft"], control=c["control"], **sections)
-        out[f"{fig}_open_loop_boundaries.csv"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections,
-                                                                   **sweep)
-    for U_des in c["closed_loop"]["U_des"]:
-        crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections,
-                                                   **sweep)
-        out[f"fig06_closed_loop_udes{udes_label(U_des)}_crossings.csv"] = crossings
-        out[f"fig06_closed_loop_udes{udes_label(U_des)}_boundaries.csv"] = boundaries
-    out["fig04_poles_zeros.csv"] = pole_zero_table(c["pole_zero"]["aircraft"], aircraft=c["aircraft"], **sections)
-    cycles = 0 if fidelity == "screen" else None
-    for run, name in HISTORY_TABLES.items():
-        out[name] = tailoring_history(c["tailoring"][run], control=c["control"], max_cycles=cycles,
-                                      aircraft=c["aircraft"] if run == "aircraft" else None, **sections)
-    if fidelity == "full":
-        out["fig08_poles_zeros.csv"] = pole_zero_table(c["pole_zero"]["airfoil"], history=out[HISTORY_TABLES["airfoil"]],
-                                                       **sections)
-        out["fig12_poles_zeros.csv"] = pole_zero_table(c["tailoring"]["pole_zero_aircraft"], aircraft=c["aircraft"],
-                                                       run=c["tailoring"]["aircraft"],
-                                                       history=out[HISTORY_TABLES["aircraft"]], **sections)
-    return out

@@ -5,7 +5,7 @@ A candidate is one value for each search dimension (a configuration key path suc
 a fixed seed, applied to the base configuration by a deep merge, and scored by an injected
 evaluator ``evaluate(config, fidelity) -> DataFrame`` with one row per claim (columns ``id,
 figure, verdict, discrepancy, project_value``). :func:`claims_evaluator` is the project's own
-(``aeroservo.products.claim_tables`` scored by ``aeroservo.claims.score_claims``); tests inject
+(``aeroservo.evaluation.claim_tables`` scored by ``aeroservo.claims.score_claims``); tests inject
 cheap synthetic ones.
 
 Score (one definition, :func:`score_candidates`): the sum over a claim set of each claim's
@@ -264,7 +264,7 @@ def claims_evaluator(config: Mapping, fidelity: str) -> pd.DataFrame:
     config : mapping
         A full configuration (structure of ``workflow/config/config.yaml``).
     fidelity : str
-        ``"screen"`` or ``"full"`` (:data:`aeroservo.products.FIDELITIES`).
+        ``"screen"`` or ``"full"`` (:data:`aeroservo.evaluation.FIDELITIES`).
 
     Returns
     -------
@@ -272,7 +272,7 @@ def claims_evaluator(config: Mapping, fidelity: str) -> pd.DataFrame:
         :data:`CLAIM_COLUMNS`, one row per claim.
     """
     from .claims import claims_at, score_claims
-    from .products import claim_tables
+    from .evaluation import claim_tables
 
     tables = claim_tables(config, fidelity)
     context = {"omega_h": config["airfoil"]["omega_h"]}

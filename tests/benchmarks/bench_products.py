@@ -1,6 +1,6 @@
 """Benchmark: the CPU cost of one reconstruction candidate at each fidelity (aeroservo.products).
 
-One candidate = :func:`aeroservo.products.claim_tables` at a fidelity followed by
+One candidate = :func:`aeroservo.evaluation.claim_tables` at a fidelity followed by
 :func:`aeroservo.claims.score_claims` on the claims that fidelity decides. The configuration is
 ``workflow/config/config.yaml`` with every a_e, U and U_des grid coarsened to at most
 ``--points`` points (what a search screens on), and optionally a coarser cross-checking sweep
@@ -31,7 +31,7 @@ from pathlib import Path
 
 import yaml
 
-from aeroservo import claims, products
+from aeroservo import claims, evaluation, products
 from aeroservo.cases import airfoil_from_config, control_settings
 from aeroservo.control import closed_loop_boundaries
 
@@ -73,7 +73,7 @@ def screen_preset(config: dict) -> dict:
 
 
 def candidate(config: dict, fidelity: str):
-    tables = products.claim_tables(config, fidelity)
+    tables = evaluation.claim_tables(config, fidelity)
     return claims.score_claims(tables, {"omega_h": config["airfoil"]["omega_h"]}, claims.claims_at(fidelity))
 
 
@@ -100,7 +100,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--sweep-points", type=int, help="stability.sweep_points (default: the config's)")
     parser.add_argument("--tail-ratios", type=float, nargs="+", help="Fig. 2's b_t/b values (default: the config's)")
-    parser.add_argument("--profile", choices=products.FIDELITIES, help="print a cProfile of one candidate")
+    parser.add_argument("--profile", choices=evaluation.FIDELITIES, help="print a cProfile of one candidate")
     args = parser.parse_args()
     config = yaml.safe_load(CONFIG.read_text())
     if args.preset:
@@ -116,7 +116,7 @@ def main() -> None:
     unit = cpu_seconds(baseline, config, repeat=5 * args.repeat)
     print(f"baseline (one airfoil LQR design + closed-loop boundaries): {unit:.4f} s CPU")
     cost = {}
-    for fidelity in products.FIDELITIES:
+    for fidelity in evaluation.FIDELITIES:
         cost[fidelity] = cpu_seconds(candidate, config, fidelity, repeat=args.repeat)
         print(f"{fidelity:>6}: {cost[fidelity]:.3f} s CPU per candidate ({cost[fidelity] / unit:.0f} x baseline; "
               f"{len(claims.claims_at(fidelity))} claims, grids <= {args.points} points)")

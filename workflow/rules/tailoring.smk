@@ -4,7 +4,7 @@
 
 rule airfoil_tailoring:
     input:
-        script_inputs("products"),
+        script_inputs("evaluation"),
     output:
         "{root}/data/fig07_airfoil_history.csv",
     params:
@@ -24,7 +24,7 @@ rule airfoil_tailoring:
 
 rule aircraft_tailoring:
     input:
-        script_inputs("products"),
+        script_inputs("evaluation"),
     output:
         "{root}/data/fig10_aircraft_history.csv",
     params:

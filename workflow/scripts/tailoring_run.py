@@ -1,6 +1,6 @@
 """Adapter: one tailoring run (airfoil: Fig. 7; aircraft: Figs. 10, 11), one row per design cycle."""
 import adapter
-from aeroservo.products import tailoring_history
+from aeroservo.evaluation import tailoring_history
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
