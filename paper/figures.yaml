@@ -58,7 +58,7 @@ figures:
       uncontrollable.
     claims: [fig03_peak_elastic, fig03_ridge_7_8]
     rules: [cost_grid_chunk, cost_grid, fig03]
-    src: [aeroservo.control.cost_grid, aeroservo.lqr.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
+    src: [aeroservo.control.cost_grid, aeroservo.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
     data: [results/data/fig03_cost.csv, results/data/fig03_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
 
@@ -89,7 +89,7 @@ figures:
       authors' report). J is low near a_e = 0 and everywhere at U_des = 5.5.
     claims: [fig05_peak_elastic, fig05_second_region_divergence, fig05_low_cost_near_midchord, fig05_udes55_low]
     rules: [cost_grid_chunk, cost_grid, fig05]
-    src: [aeroservo.control.cost_grid, aeroservo.lqr.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
+    src: [aeroservo.control.cost_grid, aeroservo.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
     data: [results/data/fig05_cost.csv, results/data/fig05_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
 

@@ -4,8 +4,9 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
-from aeroservo.control import (channel_zeros, closed_loop_boundaries, closed_loop_root_locus, cost_grid,
-                               initial_state, lqr_design, output_weights, pole_zero_migration, weighting_time_scale)
+from aeroservo.control import (channel_zeros, closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law,
+                               design_weights, initial_state, lqr_design, output_weights, pole_zero_migration,
+                               weighting_time_scale)
 from aeroservo.stability import stability_boundaries
 
 X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}
@@ -87,6 +88,21 @@ def test_q_weights_by_output_name():
         initial_state(ac, {"alpha": 1.0})
     with pytest.raises(ValueError, match="weighting"):
         lqr_design(ac, 5.0, weighting="minutes")
+
+
+def test_design_weights_put_q_theta_on_theta_and_give_its_derivative():
+    ac = Aircraft()
+    Q, dQ = design_weights(ac, {"a_e": -0.3, "Q_theta": 2.5}, {"h": 4.0})
+    names = list(ac.coefficients().output_names)
+    i, j = names.index("theta"), names.index("h")
+    assert Q[i, i] == 2.5 and Q[j, j] == 4.0 and np.count_nonzero(Q - np.diag(np.diag(Q))) == 0
+    assert list(dQ) == ["Q_theta"] and dQ["Q_theta"][i, i] == 1.0 and np.count_nonzero(dQ["Q_theta"]) == 1
+    assert design_weights(ac, {"a_e": -0.3})[1] == {}
+    _, law = design_law(ac, {"a_e": -0.3, "x_bar": 4.5, "U_des": 5.5, "Q_theta": 2.5})
+    reference = lqr_design(ac.with_(a_e=-0.3, x_bar=4.5), 5.5, Q={"theta": 2.5})
+    np.testing.assert_array_equal(law.G, reference.G)
+    with pytest.raises(ValueError, match="Q_theta.*no output 'theta'"):
+        design_weights(Airfoil(), {"a_e": -0.3, "Q_theta": 2.0})
 
 
 def test_cost_grid_equals_pointwise_designs_and_is_worker_independent():

@@ -7,7 +7,7 @@ import pytest
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
 from aeroservo.control import lqr_design
 from aeroservo.sensitivity import (IndexGradient, index_and_gradient, indices_and_gradients, ks_sensitivity,
-                                   synthesise_law)
+                                   law_sensitivity)
 
 AIRFOIL_DESIGN = {"a_e": -0.4, "U_des": 6.0}
 AIRCRAFT_DESIGN = {"a_e": -0.4, "x_bar": 5.0, "U_des": 6.0, "Q_theta": 1.0}
@@ -73,7 +73,7 @@ def test_dominant_eigenvalue_derivative_matches_finite_differences(model, design
 def test_law_is_the_control_modules_law(weighting):
     ac = Aircraft()
     design = {"a_e": -0.3, "x_bar": 4.5, "U_des": 5.5, "Q_theta": 2.0}
-    law = synthesise_law(ac, design, weighting=weighting)
+    law = law_sensitivity(ac, design, weighting=weighting)
     ref = lqr_design(ac.with_(a_e=-0.3, x_bar=4.5), 5.5, Q={"theta": 2.0}, weighting=weighting)
     assert law.ok and ref.ok
     np.testing.assert_allclose(law.G, ref.G, rtol=1e-9, atol=1e-12 * np.abs(ref.G).max())
@@ -81,7 +81,7 @@ def test_law_is_the_control_modules_law(weighting):
 
 def test_b_depends_on_structure_and_is_used():
     """The paper assumed B != B(p); here dB/da_e and dB/dx_bar are not zero."""
-    law = synthesise_law(Aircraft(), AIRCRAFT_DESIGN)
+    law = law_sensitivity(Aircraft(), AIRCRAFT_DESIGN)
     assert np.abs(law.dB["a_e"]).max() > 0 and np.abs(law.dB["x_bar"]).max() > 0
     assert np.abs(law.dB["U_des"]).max() == 0 and np.abs(law.dB["Q_theta"]).max() == 0
 

@@ -2,8 +2,11 @@
 
 The public namespace is listed in ``__all__``; the submodules hold the rest:
 ``theodorsen`` (aerodynamics), ``models`` (Airfoil, Aircraft), ``stability`` (boundaries,
-stability index), ``flutter`` (exact-Theodorsen oracle), ``lqr`` (checked Riccati numerics),
-``control`` (LQR laws on the models), ``sensitivity`` and ``tailoring`` (the design cycle), ``plots`` and ``schematic`` (figures), ``verify``.
+stability index), ``flutter`` (exact-Theodorsen oracle), ``riccati`` (checked Riccati solves),
+``cost_grid_kernel`` (batched cost grids), ``transmission_zeros`` (verified channel zeros),
+``lqr_status`` (statuses and which are usable), ``matrix_checks``, ``control`` (LQR laws on the
+models), ``sensitivity`` and ``tailoring`` (the design cycle), ``plots`` and ``schematic``
+(figures), ``verify``.
 
 Names and submodules are imported on first use (PEP 562), so ``import aeroservo`` costs almost
 nothing and a pipeline job loads only what it uses (a plotting job never imports scipy).
@@ -27,8 +30,9 @@ _EXPORTS = {
     "t_functions": "theodorsen",
     "theodorsen_function": "theodorsen",
 }
-_SUBMODULES = {"cases", "claims", "cli", "control", "flutter", "lqr", "models", "plots", "schematic",
-               "sensitivity", "stability", "sweeps", "tailoring", "theodorsen", "verify"}
+_SUBMODULES = {"cases", "claims", "cli", "control", "cost_grid_kernel", "flutter", "lqr_status", "matrix_checks",
+               "models", "plots", "riccati", "schematic", "sensitivity", "stability", "sweeps", "tailoring",
+               "theodorsen", "transmission_zeros", "verify"}
 
 __all__ = list(_EXPORTS)
 

@@ -52,6 +52,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from .lqr_status import is_usable_lqr_status
+
 __all__ = [
     "VERDICTS",
     "CLAIM_TABLE_COLUMNS",
@@ -242,8 +244,6 @@ AIRCRAFT_HISTORY = "fig10_aircraft_history.csv"
 BODY_FREEDOM_MAX = 0.8
 #: Upper frequency of the elastic modes (the actuator pair is near 4.3 omega_h).
 ELASTIC_MAX = 3.0
-#: ``lqr_status`` values of a usable law (:data:`aeroservo.lqr.LQR_OK_STATUSES`).
-LQR_OK = ("ok", "ok_fallback")
 
 
 def _f(x: float, digits: int = 2) -> str:
@@ -758,7 +758,7 @@ def fig06_stable_at_design_speed(data, context) -> ClaimCheck:
     unstable, failed = [], []
     for row in b.to_dict("records"):
         a = row["a_e [-]"]
-        if str(row.get("lqr_status", "ok")) not in LQR_OK:
+        if not is_usable_lqr_status(str(row.get("lqr_status", "ok"))):
             failed.append(a)
             continue
         if _unstable_count(6.0, row["unstable_at_start"], c[c["a_e [-]"] == a]):

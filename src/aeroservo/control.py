@@ -29,7 +29,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from . import lqr
+from .cost_grid_kernel import cost_grid_from_coefficients
+from .lqr_status import is_usable_lqr_status
+from .riccati import solve_riccati
+from .transmission_zeros import ChannelZeros, siso_zeros
 from .models import check_airspeed, check_model
 from .stability import SWEEP_POINTS, boundaries_table
 
@@ -39,9 +42,10 @@ __all__ = [
     "WeightingTransform",
     "weighting_time_scale",
     "weighting_transform",
-    "LQRDesign",
+    "LQRLaw",
     "CostGrid",
     "output_weights",
+    "design_weights",
     "initial_state",
     "lqr_design",
     "cost_grid",
@@ -60,8 +64,8 @@ X0_RATES = ("weighting", "rad_per_s")
 
 
 @dataclass(frozen=True)
-class LQRDesign:
-    """A steady-state LQR law ``u = G x`` synthesised at ``U_des``.
+class LQRLaw:
+    """A steady-state LQR law ``u = G x`` of a model, synthesised at ``U_des`` (:func:`lqr_design`).
 
     Attributes
     ----------
@@ -72,7 +76,7 @@ class LQRDesign:
     J : float
         Optimal cost ``X0ᵀ P X0`` [-] (NaN on failure).
     status : str
-        One of :data:`aeroservo.lqr.LQR_STATUSES`; only ``"ok"``/``"ok_fallback"`` give a usable law.
+        One of :data:`aeroservo.lqr_status.LQR_STATUSES`; :attr:`ok` says whether the law is usable.
     U_des : float
         Design airspeed ``U/(b omega_h)`` [-].
     weighting : str or float
@@ -96,7 +100,8 @@ class LQRDesign:
 
     @property
     def ok(self) -> bool:
-        return self.status in lqr.LQR_OK_STATUSES
+        """True when the law is usable (:func:`aeroservo.lqr_status.is_usable_lqr_status`)."""
+        return is_usable_lqr_status(self.status)
 
 
 @dataclass(frozen=True)
@@ -151,6 +156,45 @@ def output_weights(model, Q=None) -> np.ndarray:
         return np.diag(diag)
     Q = np.asarray(Q, dtype=float)
     return np.diag(Q) if Q.ndim == 1 else Q
+
+
+def design_weights(model, design: Mapping, Q=None) -> tuple[np.ndarray, dict]:
+    """The output weight matrix of a tailoring design, and its derivative in ``Q_theta``.
+
+    The one place a design's ``Q_theta`` enters Q (for :func:`design_law` and
+    :func:`aeroservo.sensitivity.law_sensitivity`).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+    design : mapping
+        A tailoring design; only its ``Q_theta`` [-] (weight on output ``theta``) is read.
+    Q : see :func:`output_weights`
+        Base weights, on which ``Q_theta`` replaces the ``theta`` entry.
+
+    Returns
+    -------
+    Q : ndarray, shape (ny, ny)
+        Output weight matrix [-] (a copy).
+    dQ : dict of str to ndarray, shape (ny, ny)
+        ``{"Q_theta": dQ/dQ_theta}`` when the design has ``Q_theta``, else empty.
+
+    Raises
+    ------
+    ValueError
+        If the design has ``Q_theta`` but the model has no output ``theta``.
+    """
+    weights = np.array(output_weights(model, Q), dtype=float)
+    if "Q_theta" not in design:
+        return weights, {}
+    names = _output_names(model)
+    if "theta" not in names:
+        raise ValueError(f"invalid design key 'Q_theta': the model has no output 'theta' (outputs {list(names)})")
+    i = names.index("theta")
+    weights[i, i] = float(design["Q_theta"])
+    derivative = np.zeros_like(weights)
+    derivative[i, i] = 1.0
+    return weights, {"Q_theta": derivative}
 
 
 def initial_state(model, X0: Mapping[str, float], *, x0_rates: str = "weighting", weighting="omega_h") -> np.ndarray:
@@ -234,7 +278,7 @@ def weighting_transform(model, weighting) -> WeightingTransform:
 
 
 def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weighting: str | float = "omega_h",
-               x0_rates: str = "weighting") -> LQRDesign:
+               x0_rates: str = "weighting") -> LQRLaw:
     """Steady-state LQR law at design airspeed ``U_des`` (Eqs. 7-10).
 
     Parameters
@@ -254,7 +298,7 @@ def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weightin
 
     Returns
     -------
-    LQRDesign
+    LQRLaw
         Never raises for numerical trouble: a failed synthesis has NaN G/P/J and a status.
 
     Raises
@@ -267,11 +311,11 @@ def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weightin
     U_des = check_airspeed(U_des, "U_des")
     cs = check_model(model).coefficients()
     t = weighting_transform(model, weighting)
-    res = lqr.lqr_solve(t.state_matrix(cs.A(float(U_des))), t.input_matrix(cs.B), cs.C, output_weights(model, Q), R)
+    res = solve_riccati(t.state_matrix(cs.A(float(U_des))), t.input_matrix(cs.B), cs.C, output_weights(model, Q), R)
     G = t.gain_in_seconds(res.G)
     J = res.cost(initial_state(model, X0, x0_rates=x0_rates, weighting=weighting)) if X0 is not None else float("nan")
     abscissa = res.closed_loop_abscissa * t.omega_ref
-    return LQRDesign(G, res.P, J, res.status, float(U_des), weighting, res.residual, abscissa, res.message)
+    return LQRLaw(G, res.P, J, res.status, float(U_des), weighting, res.residual, abscissa, res.message)
 
 
 def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str | float = "omega_h",
@@ -279,7 +323,7 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str |
     """LQR cost J over shear-centre positions and design airspeeds (Figs. 3 and 5).
 
     Builds ``A(U)`` from the exact polynomial coefficients of each structure and solves
-    the whole grid's Riccati equations in batches (:func:`aeroservo.lqr.cost_grid_from_coefficients`).
+    the whole grid's Riccati equations in batches (:func:`aeroservo.cost_grid_kernel.cost_grid_from_coefficients`).
 
     Parameters
     ----------
@@ -298,9 +342,9 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str |
     if a_e.ndim != 1 or U_des.ndim != 1 or not a_e.size or not U_des.size:
         raise ValueError("a_e and U_des must be non-empty 1-D arrays")
     A0, A1, A2, B, C = weighted_coefficients(model, a_e, weighting)
-    J, status = lqr.cost_grid_from_coefficients(A0, A1, A2, B, C, output_weights(model, Q), R,
-                                                U_des, initial_state(model, X0, x0_rates=x0_rates, weighting=weighting),
-                                                workers=workers)
+    J, status = cost_grid_from_coefficients(A0, A1, A2, B, C, output_weights(model, Q), R,
+                                            U_des, initial_state(model, X0, x0_rates=x0_rates, weighting=weighting),
+                                            workers=workers)
     return CostGrid(a_e, U_des, J, status)
 
 
@@ -321,7 +365,7 @@ def weighted_coefficients(model, a_e, weighting: str | float = "omega_h"):
     return A0, A1, A2, B, coeffs[0].C
 
 
-def channel_zeros(model, U: float, output: str) -> lqr.ChannelZeros:
+def channel_zeros(model, U: float, output: str) -> ChannelZeros:
     """Zeros of one output channel of ``C (sI - A)^-1 B`` (Eq. 11) at airspeed ``U`` [1/s].
 
     Parameters
@@ -334,7 +378,7 @@ def channel_zeros(model, U: float, output: str) -> lqr.ChannelZeros:
     if output not in cs.state_names:
         raise ValueError(f"invalid output = {output!r}: must be one of {list(cs.state_names)}")
     c = np.eye(len(cs.state_names))[[cs.state_names.index(output)]]
-    return lqr.siso_zeros(cs.A(float(U)), cs.B, c)
+    return siso_zeros(cs.A(float(U)), cs.B, c)
 
 
 def pole_zero_migration(model, U_values, outputs) -> pd.DataFrame:
@@ -422,12 +466,9 @@ def design_law(model, design: Mapping, Q=None, R: float = 1.0, *, weighting: str
     -------
     model : Airfoil or Aircraft
         The modified structure.
-    law : LQRDesign
+    law : LQRLaw
     """
     structure = {k: float(design[k]) for k in ("a_e", "x_bar") if k in design}
     designed = check_model(model).with_(**structure)
-    weights = output_weights(designed, Q)
-    if "Q_theta" in design:
-        weights = weights.copy()
-        weights[_output_names(designed).index("theta"), _output_names(designed).index("theta")] = float(design["Q_theta"])
+    weights, _ = design_weights(designed, design, Q)
     return designed, lqr_design(designed, float(design["U_des"]), weights, R, weighting=weighting)

@@ -9,6 +9,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from .lqr_status import is_usable_lqr_status
+
 __all__ = ["boundaries_plot", "envelope_plot", "cost_contour_plot", "pole_zero_plot", "root_locus_plot",
            "tailoring_history_plot", "sensitivity_history_plot", "assumption_sweep_plot"]
 
@@ -117,7 +119,7 @@ def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, tit
             if crossings is not None and not crossings.empty:
                 _mark_other_crossings(ax, crossings[crossings["kind"] == kind], summary, x, _KIND_COLUMN[kind], colour)
         if "lqr_status" in summary:
-            failed = summary[~summary["lqr_status"].isin(["ok", "ok_fallback"])]
+            failed = summary[~is_usable_lqr_status(summary["lqr_status"])]
             if len(failed):
                 ax.scatter(failed[x], np.zeros(len(failed)), marker="x", color="k", clip_on=False, zorder=4,
                            label=f"{label}: no usable law ({len(failed)})")
@@ -168,7 +170,7 @@ def cost_contour_plot(cost: pd.DataFrame, boundaries: pd.DataFrame | None = None
         cf = ax.contourf(a_e, U, logJ, levels=lv, cmap="viridis")
         ax.contour(a_e, U, logJ, levels=lv[::3], colors="k", linewidths=0.4, alpha=0.6)
         fig.colorbar(cf, ax=ax, label=r"$\log_{10} J$")
-    failed = cost[cost["status"].str.startswith("ok") == False]  # noqa: E712 - elementwise
+    failed = cost[~is_usable_lqr_status(cost["status"])]
     if len(failed):
         ax.scatter(failed["a_e [-]"], failed["U_des [-]"], marker="x", color="red", s=14,
                    label=f"no usable law ({len(failed)} points)")

@@ -262,7 +262,7 @@ def root_locus_table(run: Mapping, U: Mapping, airfoil: Mapping, assumptions: Ma
     frame : DataFrame
         :func:`aeroservo.control.closed_loop_root_locus` with ``design`` first, for each
         design whose law is usable.
-    laws : dict of str to LQRDesign
+    laws : dict of str to LQRLaw
         The law of each design (``"initial"``, ``"final"``), usable or not.
     """
     model = model_from_config(_kind(aircraft), airfoil, aircraft, assumptions, tail_ratio=run.get("tail_ratio"))

@@ -34,7 +34,7 @@ Differences from the paper, which assumed ``B != B(p)`` (Eqs. 21-23):
 Everything is computed in the LQR weighting's coordinates where the Riccati equation is
 solved (``A_w = S A S^-1 / w``, ``B_w = S B / w``, see :mod:`aeroservo.control`) and mapped
 back with ``G = G_w S``. The law depends on the design only, not on the analysed airspeed
-``U``: :func:`synthesise_law` solves the Riccati and Lyapunov equations once per design,
+``U``: :func:`law_sensitivity` solves the Riccati and Lyapunov equations once per design,
 and :func:`evaluate_index` reuses that solution at any number of airspeeds.
 """
 from __future__ import annotations
@@ -45,8 +45,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg as sla
 
-from . import lqr
-from .control import output_weights, weighting_transform
+from .control import design_weights, weighting_transform
+from .lqr_status import is_usable_lqr_status
+from .riccati import solve_riccati
 from .stability import stability_index
 
 __all__ = [
@@ -58,7 +59,7 @@ __all__ = [
     "WEIGHT_FLOOR",
     "IndexGradient",
     "LawSensitivity",
-    "synthesise_law",
+    "law_sensitivity",
     "evaluate_index",
     "index_and_gradient",
     "indices_and_gradients",
@@ -163,7 +164,7 @@ class LawSensitivity:
     dP : dict of str to ndarray
         ``dP/dp`` from the Lyapunov equation (Eq. 23), weighting coordinates.
     lqr_status, lqr_message : str
-        From :func:`aeroservo.lqr.lqr_solve`.
+        From :func:`aeroservo.riccati.solve_riccati`.
     time_scale : float
         ``omega_h`` [rad/s].
     """
@@ -184,7 +185,8 @@ class LawSensitivity:
 
     @property
     def ok(self) -> bool:
-        return self.lqr_status in lqr.LQR_OK_STATUSES
+        """True when the law is usable (:func:`aeroservo.lqr_status.is_usable_lqr_status`)."""
+        return is_usable_lqr_status(self.lqr_status)
 
     @property
     def parameters(self) -> tuple[str, ...]:
@@ -266,22 +268,7 @@ def _coefficients(model, design, step=0.0, which=None):
     return model.coefficients(**kw)
 
 
-def _weights(model, design, Q):
-    names = model.coefficients().output_names
-    Qm = np.array(output_weights(model, Q), dtype=float)
-    dQ = {}
-    if "Q_theta" in design:
-        if "theta" not in names:
-            raise ValueError("design has Q_theta but the model has no output 'theta'")
-        i = names.index("theta")
-        Qm[i, i] = design["Q_theta"]
-        E = np.zeros_like(Qm)
-        E[i, i] = 1.0
-        dQ["Q_theta"] = E
-    return Qm, dQ
-
-
-def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting: str = "omega_h") -> LawSensitivity:
+def law_sensitivity(model, design: Mapping, *, Q=None, R: float = 1.0, weighting: str = "omega_h") -> LawSensitivity:
     """LQR law of a design at ``design["U_des"]`` and its optimal sensitivity derivatives.
 
     Parameters
@@ -333,7 +320,7 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
             dB[p] = np.imag(cc.B) / _CS_STEP
         else:
             dA0[p], dA1[p], dA2[p], dB[p] = zero, zero, zero, np.zeros_like(cs.B)
-    Qm, dQ = _weights(model, d, Q)
+    Qm, dQ = design_weights(model, d, Q)
     U_des = d["U_des"]
     Rm = np.atleast_2d(float(R))
     Rinv = np.linalg.inv(Rm)
@@ -341,7 +328,7 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
     to_w = t.state_matrix
     Aw = to_w(cs.A(U_des))
     Bw = t.input_matrix(cs.B)
-    res = lqr.lqr_solve(Aw, Bw, cs.C, Qm, Rm)
+    res = solve_riccati(Aw, Bw, cs.C, Qm, Rm)
     nanG = {p: np.full((1, n), np.nan) for p in d}
     if not res.ok:
         return LawSensitivity(d, cs, dA0, dA1, dA2, dB, np.full((1, n), np.nan), nanG, res.P,
@@ -453,7 +440,7 @@ def evaluate_index(law: LawSensitivity, U: float, *, rho: float = 1.0, time_unit
     Parameters
     ----------
     law : LawSensitivity
-        From :func:`synthesise_law`.
+        From :func:`law_sensitivity`.
     U : float
         Analysed airspeed ``U/(b omega_h)`` [-], >= 0.
     rho : float
@@ -516,7 +503,7 @@ def index_and_gradient(model, design: Mapping, U: float, *, Q=None, R: float = 1
     """
     _validate_common(time_unit, rho)
     U = _validate_speed(U)
-    law = synthesise_law(model, design, Q=Q, R=R, weighting=weighting)
+    law = law_sensitivity(model, design, Q=Q, R=R, weighting=weighting)
     return evaluate_index(law, U, rho=rho, time_unit=time_unit)
 
 
@@ -526,5 +513,5 @@ def indices_and_gradients(model, design: Mapping, speeds: Sequence[float], *, Q=
     """:func:`index_and_gradient` at several airspeeds with one synthesis (one Riccati solve)."""
     _validate_common(time_unit, rho)
     speeds = [_validate_speed(u) for u in speeds]
-    law = synthesise_law(model, design, Q=Q, R=R, weighting=weighting)
+    law = law_sensitivity(model, design, Q=Q, R=R, weighting=weighting)
     return [evaluate_index(law, u, rho=rho, time_unit=time_unit) for u in speeds]

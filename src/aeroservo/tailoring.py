@@ -89,7 +89,7 @@ import pandas as pd
 from scipy.optimize import linprog
 
 from . import sensitivity as sens
-from .control import WEIGHTINGS
+from .control import WEIGHTINGS, design_weights
 from .stability import stability_boundaries
 
 __all__ = [
@@ -401,7 +401,7 @@ def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
     out["R"] = float(s["R"])
     out["Q"] = s["Q"]
     try:
-        sens._weights(model, design, out["Q"])
+        design_weights(model, design, out["Q"])
     except ValueError as exc:
         raise _err("Q", out["Q"], f"valid output weights ({exc})") from None
     return out
@@ -658,7 +658,7 @@ def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
     cycle = 0
     prev = None  # (row index, objective speed, F_k)
     while True:
-        law = sens.synthesise_law(model, design, Q=st["Q"], R=st["R"], weighting=st["weighting"])
+        law = sens.law_sensitivity(model, design, Q=st["Q"], R=st["R"], weighting=st["weighting"])
         results = [sens.evaluate_index(law, u, rho=st["rho"], time_unit=st["time_unit"]) for u in speeds]
         row: dict = {"cycle": cycle, **{p: design[p] for p in params}}
         row.update({k: v for k, v in design.items() if k not in params})

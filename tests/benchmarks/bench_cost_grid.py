@@ -32,7 +32,8 @@ import scipy.linalg as sla
 
 from aeroservo import Aircraft, Airfoil
 from aeroservo.control import initial_state, output_weights, weighted_coefficients
-from aeroservo.lqr import cost_grid_from_coefficients
+from aeroservo.cost_grid_kernel import cost_grid_from_coefficients
+from aeroservo.lqr_status import is_usable_lqr_status
 
 # the paper's initial condition (weighting units) for the real models
 PAPER_X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}
@@ -169,7 +170,7 @@ def main(argv=None) -> int:
     J_loop, t_loop = timed(lambda: loop_reference(A0, A1, A2, B, C, Q, R, U, X0))
 
     statuses, counts = np.unique(status1, return_counts=True)
-    ok = np.isin(status1, ("ok", "ok_fallback"))
+    ok = is_usable_lqr_status(status1)
     rel = np.abs(J1[ok] - J_loop[ok]) / np.abs(J_loop[ok])
     max_rel = float(rel.max()) if rel.size else np.nan
     identical = np.array_equal(J1, J2, equal_nan=True) and np.array_equal(status1, status2)

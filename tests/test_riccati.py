@@ -1,4 +1,7 @@
-"""Tests of aeroservo.lqr: Riccati solves, batch/grid kernels, PBH test and SISO zeros."""
+"""Tests of aeroservo.riccati (checked solves, fallbacks, diagnosis, PBH) and aeroservo.cost_grid_kernel."""
+
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -6,15 +9,10 @@ import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 from scipy.signal import place_poles
 
-from aeroservo import lqr
-from aeroservo.lqr import (
-    LQR_STATUSES,
-    cost_grid_from_coefficients,
-    lqr_solve,
-    lqr_solve_batch,
-    pbh_uncontrollable_modes,
-    siso_zeros,
-)
+from aeroservo import riccati
+from aeroservo.cost_grid_kernel import cost_grid_from_coefficients, solve_riccati_batch
+from aeroservo.lqr_status import LQR_STATUSES, LQR_USABLE_STATUSES, is_usable_lqr_status
+from aeroservo.riccati import pbh_uncontrollable_modes, solve_riccati
 
 
 def stabilisable_system(seed=0, n=8, ny=5):
@@ -44,7 +42,7 @@ def polynomial_family(seed=1, M=5, n=6):
 def test_riccati_residual_is_small_for_random_stabilisable_system():
     A, B, C, Q, R = stabilisable_system()
     assert np.max(np.linalg.eigvals(A).real) > 0  # the test needs an unstable plant
-    res = lqr_solve(A, B, C, Q, R)
+    res = solve_riccati(A, B, C, Q, R)
     assert res.status == "ok" and res.ok
     P, G = res.P, res.G
     riccati = P @ A + A.T @ P + C.T @ Q @ C - P @ B @ B.T @ P / R
@@ -57,7 +55,7 @@ def test_riccati_residual_is_small_for_random_stabilisable_system():
 
 def test_cost_equals_time_integral_of_weighted_output_and_input_along_closed_loop():
     A, B, C, Q, R = stabilisable_system(seed=3)
-    res = lqr_solve(A, B, C, Q, R)
+    res = solve_riccati(A, B, C, Q, R)
     x0 = np.linspace(1.0, -0.5, A.shape[0])
     Acl = A + B @ res.G
 
@@ -90,7 +88,7 @@ def test_gain_matches_independent_kleinman_iteration_from_pole_placement():
         if np.linalg.norm(G_next - G) <= 1e-14 * np.linalg.norm(G_next):
             break
         G = G_next
-    res = lqr_solve(A, B, C, Q, R)
+    res = solve_riccati(A, B, C, Q, R)
     np.testing.assert_allclose(res.G, G_next, rtol=1e-8)
     np.testing.assert_allclose(res.P, 0.5 * (P + P.T), rtol=1e-8)
 
@@ -99,7 +97,7 @@ def test_uncontrollable_unstable_block_gives_status_and_nan_gain_not_a_gain():
     # Stable controllable oscillator plus an unstable oscillator B cannot reach.
     A = sla.block_diag([[0.0, 1.0], [-4.0, -0.2]], [[0.3, 2.0], [-2.0, 0.3]])
     B = np.array([[0.0], [1.0], [0.0], [0.0]])
-    res = lqr_solve(A, B, np.eye(4), np.eye(4), 1.0)
+    res = solve_riccati(A, B, np.eye(4), np.eye(4), 1.0)
     assert res.status == "uncontrollable_unstable_mode"
     assert not res.ok
     assert res.G.shape == (1, 4) and np.all(np.isnan(res.G))
@@ -133,7 +131,7 @@ def test_unobservable_imaginary_axis_mode_gives_no_stabilising_solution():
     # imaginary eigenvalues and no stabilising solution exists.
     A = np.array([[0.0, 1.0], [-1.0, 0.0]])
     B = np.array([[0.0], [1.0]])
-    res = lqr_solve(A, B, np.zeros((1, 2)), np.eye(1), 1.0)
+    res = solve_riccati(A, B, np.zeros((1, 2)), np.eye(1), 1.0)
     assert res.status == "no_stabilising_solution"
     assert "imaginary axis" in res.message
     assert np.all(np.isnan(res.G))
@@ -141,13 +139,13 @@ def test_unobservable_imaginary_axis_mode_gives_no_stabilising_solution():
 
 def test_fallback_recovers_when_scipy_raises(monkeypatch):
     A, B, C, Q, R = stabilisable_system(seed=7)
-    reference = lqr_solve(A, B, C, Q, R)
+    reference = solve_riccati(A, B, C, Q, R)
 
     def broken(*args, **kwargs):
         raise np.linalg.LinAlgError("simulated failure")
 
-    monkeypatch.setattr(lqr.sla, "solve_continuous_are", broken)
-    res = lqr_solve(A, B, C, Q, R)
+    monkeypatch.setattr(riccati.sla, "solve_continuous_are", broken)
+    res = solve_riccati(A, B, C, Q, R)
     assert res.status == "ok_fallback"
     assert res.method == "hamiltonian_schur"
     np.testing.assert_allclose(res.P, reference.P, rtol=1e-8)
@@ -155,73 +153,12 @@ def test_fallback_recovers_when_scipy_raises(monkeypatch):
 
 def test_fallback_rejects_a_silently_wrong_scipy_solution(monkeypatch):
     A, B, C, Q, R = stabilisable_system(seed=8)
-    reference = lqr_solve(A, B, C, Q, R)
+    reference = solve_riccati(A, B, C, Q, R)
     genuine = sla.solve_continuous_are
-    monkeypatch.setattr(lqr.sla, "solve_continuous_are", lambda *a, **k: 1.3 * genuine(*a, **k))
-    res = lqr_solve(A, B, C, Q, R)
+    monkeypatch.setattr(riccati.sla, "solve_continuous_are", lambda *a, **k: 1.3 * genuine(*a, **k))
+    res = solve_riccati(A, B, C, Q, R)
     assert res.status == "ok_fallback"
     np.testing.assert_allclose(res.P, reference.P, rtol=1e-8)
-
-
-def companion_realisation(num, den):
-    """Controllable canonical form of num(s)/den(s), den monic."""
-    den = np.asarray(den, float) / den[0]
-    n = den.size - 1
-    A = np.zeros((n, n))
-    A[0, :] = -den[1:]
-    A[1:, :-1] = np.eye(n - 1)
-    b = np.zeros(n)
-    b[0] = 1.0
-    c = np.zeros(n)
-    c[n - num.size :] = num
-    return A, b, c
-
-
-def test_zeros_of_relative_degree_3_channel_match_numerator_roots_without_spurious_ones():
-    true_zeros = np.array([-1.0, -2 + 3j, -2 - 3j, 0.5])
-    poles = np.array([-0.5 + 2j, -0.5 - 2j, -1 + 4j, -1 - 4j, -3.0, -0.2 + 6j, -0.2 - 6j])
-    A, b, c = companion_realisation(2.5 * np.real(np.poly(true_zeros)), np.real(np.poly(poles)))
-    # A dense, orthogonally equivalent realisation: QZ sees no structure.
-    T, _ = np.linalg.qr(np.random.default_rng(2).standard_normal((7, 7)))
-    out = siso_zeros(T.T @ A @ T, T.T @ b, c @ T)
-    assert out.relative_degree == 3
-    assert out.zeros.size == true_zeros.size
-    assert np.all(out.verified)
-    assert np.max(np.abs(out.zeros)) < 10 * np.max(np.abs(true_zeros))
-    for z in true_zeros:
-        assert np.min(np.abs(out.zeros - z)) <= 1e-6 * abs(z)
-    # Whatever QZ returned for the defective infinite eigenvalue was huge.
-    assert np.all(np.abs(out.dropped) > 1e3 * np.max(np.abs(true_zeros)))
-    assert out.n_removed_states == 0
-
-
-def test_zeros_exclude_uncontrollable_mode_after_minimal_reduction():
-    true_zeros = np.array([-2.0, -0.5 + 1j, -0.5 - 1j])
-    poles = np.array([-1.0, -3.0, -1 + 5j, -1 - 5j, -4.0])
-    A, b, c = companion_realisation(np.real(np.poly(true_zeros)), np.real(np.poly(poles)))
-    # Append a mode at -7 that drives the others but that the input cannot
-    # reach: an input-decoupling zero.
-    A = sla.block_diag(A, [[-7.0]])
-    A[0, -1] = 1.0
-    b, c = np.append(b, 0.0), np.append(c, 1.0)
-    reduced = siso_zeros(A, b, c)
-    assert reduced.n_removed_states == 1
-    np.testing.assert_allclose(np.sort_complex(reduced.zeros), np.sort_complex(true_zeros), rtol=1e-8)
-    assert np.all(reduced.verified)
-    full = siso_zeros(A, b, c, minimal=False)
-    decoupling = np.abs(full.zeros + 7.0) < 1e-6
-    assert np.count_nonzero(decoupling) == 1
-    assert not full.verified[decoupling][0]  # G(-7) does not vanish
-
-
-def test_zeros_with_feedthrough_are_eigenvalues_of_inverse_system():
-    rng = np.random.default_rng(4)
-    A = rng.standard_normal((5, 5)) - 2 * np.eye(5)
-    b, c, d = rng.standard_normal(5), rng.standard_normal(5), 0.8
-    out = siso_zeros(A, b, c, d)
-    assert out.relative_degree == 0 and np.all(out.verified)
-    expected = np.linalg.eigvals(A - np.outer(b, c) / d)
-    np.testing.assert_allclose(np.sort_complex(out.zeros), np.sort_complex(expected), rtol=1e-9)
 
 
 def test_batch_kernel_equals_loop_over_scipy_care():
@@ -231,7 +168,7 @@ def test_batch_kernel_equals_loop_over_scipy_care():
         -1, 6, 6
     )
     B_stack = np.repeat(B, U.size, axis=0)
-    res = lqr_solve_batch(A_stack, B_stack, C, Q, R)
+    res = solve_riccati_batch(A_stack, B_stack, C, Q, R)
     assert np.all(res.status == "ok")
     assert np.count_nonzero(res.method == "hamiltonian_eig_batch") == A_stack.shape[0]
     x0 = np.arange(1.0, 7.0)
@@ -248,7 +185,7 @@ def test_batch_hands_an_unsolvable_point_to_the_diagnosis_and_keeps_the_others()
     bad = sla.block_diag([[0.0, 1.0], [-4.0, -0.2]], [[0.3, 2.0], [-2.0, 0.3]])
     B = np.array([[0.0], [1.0], [0.0], [0.0]])
     stack = np.stack([A, bad, A - np.eye(4)])
-    res = lqr_solve_batch(stack, B, np.eye(4), np.eye(4), R)
+    res = solve_riccati_batch(stack, B, np.eye(4), np.eye(4), R)
     assert list(res.status) == ["ok", "uncontrollable_unstable_mode", "ok"]
     assert np.all(np.isnan(res.G[1])) and np.all(np.isfinite(res.G[[0, 2]]))
     cost = res.cost(np.ones(4))
@@ -256,7 +193,7 @@ def test_batch_hands_an_unsolvable_point_to_the_diagnosis_and_keeps_the_others()
     assert set(res.status) <= set(LQR_STATUSES)
 
 
-def test_cost_grid_matches_pointwise_lqr_solve():
+def test_cost_grid_matches_pointwise_solve_riccati():
     A0, A1, A2, B, C, Q, R = polynomial_family(M=3)
     U = np.array([0.0, 0.7, 1.9])
     x0 = np.ones(6)
@@ -264,7 +201,7 @@ def test_cost_grid_matches_pointwise_lqr_solve():
     assert J.shape == status.shape == (3, 3)
     for i in range(3):
         for k, u in enumerate(U):
-            single = lqr_solve(A0[i] + u * A1[i] + u**2 * A2[i], B[i], C, Q, R)
+            single = solve_riccati(A0[i] + u * A1[i] + u**2 * A2[i], B[i], C, Q, R)
             assert status[i, k] == "ok"
             assert J[i, k] == pytest.approx(single.cost(x0), rel=1e-9)
 
@@ -293,18 +230,16 @@ GOOD = stabilisable_system(n=3, ny=2)
 @pytest.mark.parametrize(
     ("call", "argument"),
     [
-        (lambda A, B, C, Q, R: lqr_solve(A[:2], B, C, Q, R), "A"),
-        (lambda A, B, C, Q, R: lqr_solve(np.where(A > 0, np.nan, A), B, C, Q, R), "A"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B[:2], C, Q, R), "B"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B, C[:, :2], Q, R), "C"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B, C, Q + np.triu(np.ones(2), 1), R), "Q"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B, C, -Q, R), "Q"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B, C, Q, 0.0), "R"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B, C, Q, -1.0), "R"),
-        (lambda A, B, C, Q, R: lqr_solve_batch(A, B, C, Q, R), "A_stack"),
-        (lambda A, B, C, Q, R: lqr_solve(A, B, C, Q, R).cost(np.ones(2)), "X0"),
-        (lambda A, B, C, Q, R: siso_zeros(A, B[:2, 0], C[0]), "b"),
-        (lambda A, B, C, Q, R: siso_zeros(A, B[:, 0], C[0, :2]), "c"),
+        (lambda A, B, C, Q, R: solve_riccati(A[:2], B, C, Q, R), "A"),
+        (lambda A, B, C, Q, R: solve_riccati(np.where(A > 0, np.nan, A), B, C, Q, R), "A"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B[:2], C, Q, R), "B"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B, C[:, :2], Q, R), "C"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B, C, Q + np.triu(np.ones(2), 1), R), "Q"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B, C, -Q, R), "Q"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B, C, Q, 0.0), "R"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B, C, Q, -1.0), "R"),
+        (lambda A, B, C, Q, R: solve_riccati_batch(A, B, C, Q, R), "A_stack"),
+        (lambda A, B, C, Q, R: solve_riccati(A, B, C, Q, R).cost(np.ones(2)), "X0"),
         (
             lambda A, B, C, Q, R: cost_grid_from_coefficients(
                 A[None], A[None], A[None], B[None], C, Q, R, np.ones((2, 2)), np.ones(3)
@@ -322,3 +257,19 @@ GOOD = stabilisable_system(n=3, ny=2)
 def test_bad_input_raises_value_error_naming_the_argument(call, argument):
     with pytest.raises(ValueError, match=rf"^{argument}\b"):
         call(*GOOD)
+
+
+def test_usable_status_is_ok_or_ok_fallback_for_strings_and_columns():
+    assert LQR_USABLE_STATUSES == ("ok", "ok_fallback") and set(LQR_USABLE_STATUSES) <= set(LQR_STATUSES)
+    assert is_usable_lqr_status("ok_fallback") is True and is_usable_lqr_status("ill_conditioned") is False
+    assert is_usable_lqr_status("okay") is False  # not a status, so not usable
+    column = np.array([LQR_STATUSES, LQR_STATUSES])
+    np.testing.assert_array_equal(is_usable_lqr_status(column), np.isin(column, ("ok", "ok_fallback")))
+
+
+def test_the_usable_status_set_is_spelled_only_in_lqr_status():
+    """Every other module asks is_usable_lqr_status (claims, plots, the law types did not)."""
+    spellings = re.compile(r"""["']ok["']\s*,\s*["']ok_fallback["']|startswith\(["']ok["']\)""")
+    src = Path(riccati.__file__).parent
+    found = [p.name for p in src.glob("*.py") if p.name != "lqr_status.py" and spellings.search(p.read_text())]
+    assert found == []
