@@ -30,11 +30,10 @@ import numpy as np
 import pandas as pd
 
 from .cost_grid_kernel import cost_grid_from_coefficients
-from .lqr_status import is_usable_lqr_status
-from .riccati import solve_riccati
-from .transmission_zeros import ChannelZeros, siso_zeros
 from .models import check_airspeed, check_model
+from .riccati import RiccatiSolution, solve_riccati
 from .stability import SWEEP_POINTS, boundaries_table
+from .transmission_zeros import ChannelZeros, siso_zeros
 
 __all__ = [
     "WEIGHTINGS",
@@ -67,41 +66,48 @@ X0_RATES = ("weighting", "rad_per_s")
 class LQRLaw:
     """A steady-state LQR law ``u = G x`` of a model, synthesised at ``U_des`` (:func:`lqr_design`).
 
+    The Riccati solve behind it is kept whole (``riccati``, in the weighting's coordinates);
+    ``G`` and ``closed_loop_abscissa`` are mapped back to the model's own (seconds) states.
+
     Attributes
     ----------
     G : ndarray, shape (1, n)
-        Gain on the model's states (seconds units) [rad of flap command per state unit].
-    P : ndarray, shape (n, n)
-        Stabilising Riccati solution in the weighting's units (NaN on failure).
+        Gain on the model's states (seconds units) [rad of flap command per state unit];
+        NaN on failure.
     J : float
-        Optimal cost ``X0ᵀ P X0`` [-] (NaN on failure).
-    status : str
-        One of :data:`aeroservo.lqr_status.LQR_STATUSES`; :attr:`ok` says whether the law is usable.
+        Optimal cost ``X0ᵀ P X0`` [-] (NaN on failure or without ``X0``).
     U_des : float
         Design airspeed ``U/(b omega_h)`` [-].
     weighting : str or float
         The weighting it was designed in (a name of :data:`WEIGHTINGS` or omega_ref [rad/s]).
-    residual : float
-        Normalised Riccati residual [-].
     closed_loop_abscissa : float
         Largest real part of ``eig(A(U_des) + B G)`` [1/s].
-    message : str
+    riccati : RiccatiSolution
+        The checked solve in the weighting's coordinates: its ``P``, ``status``, ``method``,
+        ``residual`` [-] and ``message`` (:func:`aeroservo.riccati.solve_riccati`).
     """
 
     G: np.ndarray
-    P: np.ndarray
     J: float
-    status: str
     U_des: float
     weighting: str | float
-    residual: float
     closed_loop_abscissa: float
-    message: str
+    riccati: RiccatiSolution
+
+    @property
+    def P(self) -> np.ndarray:
+        """Stabilising Riccati solution in the weighting's units, shape (n, n) (NaN on failure)."""
+        return self.riccati.P
+
+    @property
+    def status(self) -> str:
+        """One of :data:`aeroservo.lqr_status.LQR_STATUSES`."""
+        return self.riccati.status
 
     @property
     def ok(self) -> bool:
         """True when the law is usable (:func:`aeroservo.lqr_status.is_usable_lqr_status`)."""
-        return is_usable_lqr_status(self.status)
+        return self.riccati.ok
 
 
 @dataclass(frozen=True)
@@ -315,7 +321,7 @@ def lqr_design(model, U_des: float, Q=None, R: float = 1.0, *, X0=None, weightin
     G = t.gain_in_seconds(res.G)
     J = res.cost(initial_state(model, X0, x0_rates=x0_rates, weighting=weighting)) if X0 is not None else float("nan")
     abscissa = res.closed_loop_abscissa * t.omega_ref
-    return LQRLaw(G, res.P, J, res.status, float(U_des), weighting, res.residual, abscissa, res.message)
+    return LQRLaw(G, J, float(U_des), weighting, abscissa, res)
 
 
 def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str | float = "omega_h",
