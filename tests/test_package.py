@@ -1,4 +1,5 @@
 """The package a user imports: installed (README, Quick start), lazy, with its console script."""
+import ast
 import importlib.metadata
 import subprocess
 import sys
@@ -48,6 +49,38 @@ def test_every_public_name_and_submodule_resolves():
             f"aeroservo.{aeroservo._EXPORTS[name]}"), name)
     assert aeroservo.stability is importlib.import_module("aeroservo.stability")
     assert set(aeroservo.__all__) <= set(dir(aeroservo))
+
+
+def test_every_module_of_the_package_is_a_listed_submodule():
+    files = {p.stem for p in (ROOT / "src" / "aeroservo").glob("*.py")} - {"__init__"}
+    assert files == aeroservo._SUBMODULES
+
+
+# Private helpers tailoring.py still takes from sensitivity; the tailoring split
+# (branch tailorsplit) replaces them: then this set must become empty.
+KNOWN_PRIVATE_USES = {("tailoring.py", "sens._validate_design"), ("tailoring.py", "sens._model_kind")}
+
+
+def _private_uses(path):
+    """``from .x import _y`` and ``x._y`` for sibling modules ``x`` imported by ``path``."""
+    tree = ast.parse(path.read_text())
+    siblings, uses = set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level == 1:
+            names = [a.name for a in node.names]
+            uses |= {f"{node.module}.{n}" for n in names if node.module and n.startswith("_")}
+            if node.module is None:
+                siblings |= {a.asname or a.name for a in node.names}
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in siblings
+                and node.attr.startswith("_") and not node.attr.startswith("__")):
+            uses.add(f"{node.value.id}.{node.attr}")
+    return {(path.name, use) for use in uses}
+
+
+def test_no_module_uses_another_modules_private_names():
+    found = set().union(*(_private_uses(p) for p in (ROOT / "src" / "aeroservo").glob("*.py")))
+    assert found == KNOWN_PRIVATE_USES
 
 
 def test_unknown_attribute_names_itself():

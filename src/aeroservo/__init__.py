@@ -31,8 +31,8 @@ _EXPORTS = {
     "theodorsen_function": "theodorsen",
 }
 _SUBMODULES = {"cases", "claims", "cli", "control", "cost_grid_kernel", "flutter", "lqr_status", "matrix_checks",
-               "models", "plots", "riccati", "schematic", "sensitivity", "stability", "sweeps", "tailoring",
-               "theodorsen", "transmission_zeros", "verify"}
+               "models", "plots", "products", "riccati", "rulegraph", "schematic", "sensitivity", "stability",
+               "sweeps", "tailoring", "theodorsen", "transmission_zeros", "verify"}
 
 __all__ = list(_EXPORTS)
 
