@@ -38,6 +38,8 @@ __all__ = [
     "TAIL_AERODYNAMICS",
     "check_model",
     "check_airspeed",
+    "DesignRange",
+    "design_ranges",
 ]
 
 #: ``"fixed_stiffness"``: K_alpha stays the reference section's as a_e moves (mass and stiffness
@@ -289,6 +291,76 @@ def check_airspeed(U, argument: str = "U"):
 
 
 @dataclass(frozen=True)
+class DesignRange:
+    """The values one design parameter may take: the interval from ``lower`` to ``upper``.
+
+    The one source of the design-parameter ranges (paper/model.md §14): the models expose
+    theirs through ``design_ranges()``; the design checks of :mod:`aeroservo.sensitivity` and
+    the tailoring bounds read them.
+
+    Attributes
+    ----------
+    lower : float
+        Lower end [the parameter's unit]; excluded unless ``closed_lower``.
+    upper : float
+        Upper end [the parameter's unit], always excluded; ``inf`` for none.
+    closed_lower : bool
+        Whether ``lower`` itself is allowed.
+    unit : str
+        The parameter's unit, for messages.
+    reason : str
+        Why the range ends where it does, for messages.
+    required : bool
+        Whether every design must give the parameter.
+    """
+
+    lower: float
+    upper: float = float("inf")
+    closed_lower: bool = False
+    unit: str = ""
+    reason: str = ""
+    required: bool = True
+
+    def contains(self, value: float) -> bool:
+        """Whether ``value`` lies in the range."""
+        above = value >= self.lower if self.closed_lower else value > self.lower
+        return bool(above and value < self.upper)
+
+    def contains_bounds(self, lower: float, upper: float) -> bool:
+        """Whether side constraints ``[lower, upper]`` lie in the range (``upper = inf`` if the range is unbounded)."""
+        return self.contains(lower) and (upper < self.upper or upper == self.upper == float("inf"))
+
+    def describe(self) -> str:
+        """The range as text, e.g. ``"in (-1, 0.6) semichords (shear centre ahead of the flap hinge c)"``."""
+        text = f"in {'[' if self.closed_lower else '('}{self.lower:g}, {self.upper:g})"
+        text += f" {self.unit}" if self.unit else ""
+        return text + (f" ({self.reason})" if self.reason else "")
+
+
+_U_DES_RANGE = DesignRange(0.0, reason="LQR design airspeed U_des/(b omega_h)")
+_Q_THETA_RANGE = DesignRange(0.0, closed_lower=True, reason="LQR weight on the output theta", required=False)
+
+
+def design_ranges(model) -> dict:
+    """The design parameters of ``model`` and their ranges, in the order of the LP variables.
+
+    Parameters
+    ----------
+    model : Airfoil, Aircraft or model-like object
+        A model without its own ``design_ranges()`` (a constructed test case) is treated as a
+        typical section: ``a_e`` in (-1, 1) semichords and ``U_des`` > 0.
+
+    Returns
+    -------
+    dict of str to DesignRange
+    """
+    own = getattr(model, "design_ranges", None)
+    if callable(own):
+        return own()
+    return {"a_e": DesignRange(-1.0, 1.0, unit="semichords"), "U_des": _U_DES_RANGE}
+
+
+@dataclass(frozen=True)
 class Airfoil:
     """Three-DOF typical section (plunge, pitch about the shear centre ``a_e``, irreversible flap).
 
@@ -353,7 +425,7 @@ class Airfoil:
         for key in ("a", "c", "a_e"):
             _check(-1 < getattr(self, key) < 1, key, getattr(self, key), "in (-1, 1) semichords")
         # the flap is the chord aft of its hinge: a shear centre behind it would sit on the flap
-        _check(self.a_e < self.c, "a_e", self.a_e,
+        _check(self.design_ranges()["a_e"].contains(self.a_e), "a_e", self.a_e,
                f"in (-1, c) = (-1, {self.c:g}) semichords (shear centre ahead of the flap hinge c)"
                + ("; a_e defaults to a" if a_e_from_a else ""))
         _check(-1 < self.a + self.x_alpha < 1, "x_alpha", self.x_alpha,
@@ -447,6 +519,12 @@ class Airfoil:
         """Reference frequency ``omega_h`` [rad/s] that makes time nondimensional."""
         return self.omega_h
 
+    def design_ranges(self) -> dict:
+        """Design parameters ``a_e`` [semichords] and ``U_des`` [-] with their :class:`DesignRange`."""
+        shear_centre = DesignRange(-1.0, self.c, unit="semichords",
+                                   reason="shear centre ahead of the flap hinge c")
+        return {"a_e": shear_centre, "U_des": _U_DES_RANGE}
+
 
 def _x_alpha_e(af: Airfoil, a_e):
     return af.x_cg - a_e
@@ -536,6 +614,13 @@ class Aircraft:
     @property
     def time_scale(self) -> float:
         return self.airfoil.omega_h
+
+    def design_ranges(self) -> dict:
+        """Design parameters ``a_e``, ``x_bar`` [semichords], ``U_des`` [-] and ``Q_theta`` [-] with their ranges."""
+        wing_position = DesignRange(1.0, self.x_tail - self.tail_ratio - 1.0, unit="semichords",
+                                    reason="wing aft of the pivot, ahead of the tail: x_tail - tail_ratio - 1")
+        return {"a_e": self.airfoil.design_ranges()["a_e"], "x_bar": wing_position,
+                "U_des": _U_DES_RANGE, "Q_theta": _Q_THETA_RANGE}
 
     def with_(self, **changes) -> "Aircraft":
         """A copy with aircraft fields, or airfoil fields (e.g. ``a_e``), changed."""

@@ -47,10 +47,11 @@ import scipy.linalg as sla
 
 from . import lqr
 from .control import output_weights, weighting_transform
+from .models import design_ranges
 from .stability import stability_index
 
 __all__ = [
-    "DESIGN_PARAMETERS",
+    "check_design",
     "TIME_UNITS",
     "INDEX_STATUSES",
     "CONDITION_LIMIT",
@@ -65,12 +66,9 @@ __all__ = [
     "ks_sensitivity",
 ]
 
-#: Design parameters a model accepts: structural ones (complex-step derivatives of the model's
-#: matrices) and control-synthesis ones.
-DESIGN_PARAMETERS = {
-    "Airfoil": ("a_e", "U_des"),
-    "Aircraft": ("a_e", "x_bar", "U_des", "Q_theta"),
-}
+#: Structural design parameters (complex-step derivatives of the model's matrices); the others
+#: are control-synthesis ones. Which parameters a model has, and their ranges, the model says
+#: (:func:`aeroservo.models.design_ranges`).
 _STRUCTURAL = ("a_e", "x_bar")
 
 #: Time units in which eigenvalues, F_s and its derivatives are reported.
@@ -196,26 +194,36 @@ class LawSensitivity:
 # --------------------------------------------------------------------------------------------
 
 
-def _model_kind(model) -> str:
-    name = type(model).__name__
-    if name in DESIGN_PARAMETERS:
-        return name
-    # duck typing: anything with coefficients(a_e=...) and time_scale behaves like an airfoil
-    return "Aircraft" if hasattr(model, "x_bar") else "Airfoil"
+def check_design(model, design: Mapping) -> dict:
+    """Return ``design`` as floats, checked against the model's design parameters and ranges.
 
+    Parameters
+    ----------
+    model : Airfoil, Aircraft or model-like object
+        Its :func:`aeroservo.models.design_ranges` name the parameters and their ranges.
+    design : mapping of str to float
+        Parameter values [each parameter's unit].
 
-def _validate_design(model, design) -> dict:
+    Returns
+    -------
+    dict of str to float
+
+    Raises
+    ------
+    ValueError
+        Naming the unknown, missing or out-of-range parameter and its valid range.
+    """
     if not isinstance(design, Mapping):
         raise ValueError(f"invalid design = {design!r}: must be a mapping of parameter name to value")
-    kind = _model_kind(model)
-    allowed = DESIGN_PARAMETERS[kind]
-    unknown = [k for k in design if k not in allowed]
+    ranges = design_ranges(model)
+    kind = type(model).__name__
+    unknown = [k for k in design if k not in ranges]
     if unknown:
-        raise ValueError(f"invalid design keys {unknown}: a {kind} design has {list(allowed)}")
-    required = ("a_e", "U_des") + (("x_bar",) if kind == "Aircraft" else ())
+        raise ValueError(f"invalid design keys {unknown}: a {kind} design has {list(ranges)}")
+    required = [k for k, r in ranges.items() if r.required]
     missing = [k for k in required if k not in design]
     if missing:
-        raise ValueError(f"design is missing {missing}: a {kind} design needs {list(required)}")
+        raise ValueError(f"design is missing {missing}: a {kind} design needs {required}")
     out = {}
     for k, v in design.items():
         try:
@@ -224,15 +232,9 @@ def _validate_design(model, design) -> dict:
             raise ValueError(f"invalid design {k} = {v!r}: must be a finite number") from None
         if not np.isfinite(value):
             raise ValueError(f"invalid design {k} = {v!r}: must be a finite number")
+        if not ranges[k].contains(value):
+            raise ValueError(f"invalid design {k} = {v!r}: must be {ranges[k].describe()}")
         out[k] = value
-    if not -1.0 < out["a_e"] < 1.0:
-        raise ValueError(f"invalid design a_e = {out['a_e']!r}: must be in (-1, 1) semichords")
-    if not out["U_des"] > 0:
-        raise ValueError(f"invalid design U_des = {out['U_des']!r}: must be > 0")
-    if "x_bar" in out and not out["x_bar"] > 1.0:
-        raise ValueError(f"invalid design x_bar = {out['x_bar']!r}: must be > 1 (wing aft of the pivot)")
-    if "Q_theta" in out and not out["Q_theta"] >= 0:
-        raise ValueError(f"invalid design Q_theta = {out['Q_theta']!r}: must be >= 0")
     return out
 
 
@@ -316,7 +318,7 @@ def synthesise_law(model, design: Mapping, *, Q=None, R: float = 1.0, weighting:
     c_theta`` for ``Q_theta``. The paper's Eq. 23 drops the ``dB`` terms (``B != B(p)``);
     here B depends on ``a_e`` and ``x_bar`` and they are kept.
     """
-    d = _validate_design(model, design)
+    d = check_design(model, design)
     if not (np.isfinite(R) and R > 0):
         raise ValueError(f"invalid R = {R!r}: must be > 0")
     cs = _coefficients(model, d)

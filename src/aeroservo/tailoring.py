@@ -82,7 +82,7 @@ from __future__ import annotations
 import numbers
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 import pandas as pd
@@ -90,6 +90,7 @@ from scipy.optimize import linprog
 
 from . import sensitivity as sens
 from .control import WEIGHTINGS
+from .models import design_ranges
 from .stability import stability_boundaries
 
 __all__ = [
@@ -97,6 +98,8 @@ __all__ = [
     "INDETERMINATE_POLICIES",
     "TailoringRun",
     "LPResult",
+    "TailoringSettings",
+    "parse_settings",
     "validate_settings",
     "solve_design_lp",
     "classify_speed",
@@ -179,6 +182,68 @@ class LPResult:
 # --------------------------------------------------------------------------------------------
 
 
+@dataclass(frozen=True)
+class TailoringSettings:
+    """Validated tailoring settings (:func:`parse_settings`; the keys are explained in :func:`tailor`).
+
+    Attributes
+    ----------
+    speeds : list of float
+        Ascending, distinct airspeeds U_j [-].
+    parameters : list of str
+        LP variables, in the order given.
+    bounds : dict of str to (float, float)
+        Side constraints [each parameter's unit].
+    move_limits : dict of str to float
+        Absolute move limits [each parameter's unit].
+    max_cycles : int
+        Steps to apply, >= 0.
+    free : dict
+        ``{"default": [...], "overrides": [(lo, hi, [...]), ...]}`` (inclusive cycle ranges).
+    convergence : dict
+        ``{"tol": {name: tol}, "cycles": N}``.
+    no_progress : dict or None
+        ``{"cycles": N, "tol": tol}``, or None (off).
+    rho : float
+        KS parameter [in the index's time unit].
+    weighting : str or float
+        LQR weighting (:data:`aeroservo.control.WEIGHTINGS` or omega_ref [rad/s]).
+    time_unit : str
+        Time unit of F_s (:data:`aeroservo.sensitivity.TIME_UNITS`).
+    constraint_margin : float
+        Linearised F_sj <= -margin [-], >= 0.
+    objective_rule : str
+        One of :data:`OBJECTIVE_RULES`.
+    indeterminate : str
+        One of :data:`INDETERMINATE_POLICIES`.
+    Q : object
+        Base output weights (:func:`aeroservo.control.output_weights`).
+    R : float
+        Control weight [-], > 0.
+    """
+
+    speeds: list
+    parameters: list
+    bounds: dict
+    move_limits: dict
+    max_cycles: int
+    free: dict
+    convergence: dict
+    no_progress: dict | None
+    rho: float
+    weighting: object
+    time_unit: str
+    constraint_margin: float
+    objective_rule: str
+    indeterminate: str
+    Q: object
+    R: float
+
+    def as_dict(self) -> dict:
+        """The settings as a plain dict (the form :func:`validate_settings` returns)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
 def _err(key, value, must):
     return ValueError(f"invalid tailoring setting {key} = {value!r}: must be {must}")
 
@@ -187,8 +252,40 @@ def _finite(x) -> bool:
     return isinstance(x, numbers.Real) and not isinstance(x, bool) and bool(np.isfinite(x))
 
 
+def _integer(x) -> bool:
+    return isinstance(x, numbers.Integral) and not isinstance(x, bool)
+
+
+def _is_list(value) -> bool:
+    return not isinstance(value, (str, bytes)) and isinstance(value, (Sequence, np.ndarray))
+
+
+def _positive(key, value) -> float:
+    if not (_finite(value) and value > 0):
+        raise _err(key, value, "a finite number > 0")
+    return float(value)
+
+
+def _non_negative(key, value) -> float:
+    if not (_finite(value) and value >= 0):
+        raise _err(key, value, "a finite number >= 0")
+    return float(value)
+
+
+def _count(key, value, minimum: int, meaning: str = "") -> int:
+    if not (_integer(value) and value >= minimum):
+        raise _err(key, value, f"an integer >= {minimum}{meaning}")
+    return int(value)
+
+
+def _choice(key, value, choices):
+    if value not in choices:
+        raise _err(key, value, f"one of {choices}")
+    return value
+
+
 def _cycle_range(key):
-    if isinstance(key, numbers.Integral) and not isinstance(key, bool):
+    if _integer(key):
         return int(key), int(key)
     m = re.fullmatch(r"\s*(\d+)\s*(?:(?:-|\.\.|to)\s*(\d+)\s*)?", str(key))
     if not m:
@@ -209,29 +306,133 @@ def _names(key, value, parameters):
     return [p for p in parameters if p in value]
 
 
-def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
-    """Check tailoring settings and fill in defaults.
+def _parse_speeds(speeds) -> list:
+    if not _is_list(speeds) or len(speeds) == 0:
+        raise _err("speeds", speeds, "a non-empty list of airspeeds U/(b omega_h)")
+    if not all(_finite(u) and u >= 0 for u in speeds):
+        raise _err("speeds", speeds, "finite airspeeds >= 0")
+    sp = sorted(float(u) for u in speeds)
+    if len(set(sp)) != len(sp):
+        raise _err("speeds", speeds, "distinct airspeeds")
+    return sp
 
-    Parameters
-    ----------
-    model : Airfoil or Aircraft
-    design0 : mapping
-        Initial design (:func:`aeroservo.sensitivity.index_and_gradient`).
-    settings : mapping
-        See :func:`tailor`.
 
-    Returns
-    -------
-    dict
-        Settings with defaults; ``free`` as ``{"default": [...], "overrides": [(lo, hi, [...]), ...]}``,
-        ``convergence`` as ``{"tol": {name: tol}, "cycles": N}``, ``no_progress`` as
-        ``{"cycles": N, "tol": tol}`` or None.
+def _parse_parameters(params, model, design) -> list:
+    if isinstance(params, str) or not isinstance(params, Sequence) or not params:
+        raise _err("parameters", params, "a non-empty list of design parameter names")
+    allowed = list(design_ranges(model))
+    bad = [p for p in params if p not in allowed]
+    if bad:
+        raise _err("parameters", params, f"names from {allowed} for a {type(model).__name__} (unknown: {bad})")
+    if len(set(params)) != len(params):
+        raise _err("parameters", params, "distinct names")
+    absent = [p for p in params if p not in design]
+    if absent:
+        raise _err("parameters", params, f"names present in design0 (missing there: {absent})")
+    return list(params)
 
-    Raises
-    ------
-    ValueError
-        Naming the offending key.
-    """
+
+def _parse_bound(p, b, design_value, valid) -> tuple:
+    key = f"bounds.{p}"
+    if isinstance(b, str) or not isinstance(b, Sequence) or len(b) != 2:
+        raise _err(key, b, "[lower, upper]")
+    if not all(isinstance(v, numbers.Real) and not isinstance(v, bool) and not np.isnan(v) for v in b):
+        raise _err(key, b, "two numbers (+-inf allowed)")
+    lo, hi = float(b[0]), float(b[1])
+    if not lo < hi:
+        raise _err(key, b, "[lower, upper] with lower < upper")
+    if not lo <= design_value <= hi:
+        raise _err(key, b, f"bounds containing design0's {p} = {design_value:g}")
+    if not valid.contains_bounds(lo, hi):
+        raise _err(key, b, f"inside the range of {p}: {valid.describe()}")
+    return lo, hi
+
+
+def _parse_bounds(bounds, params, model, design) -> dict:
+    if not isinstance(bounds, Mapping):
+        raise _err("bounds", bounds, "a mapping {parameter: [lower, upper]}")
+    ranges = design_ranges(model)
+    out = {}
+    for p in params:
+        if p not in bounds:
+            raise _err("bounds", dict(bounds), f"given for every parameter (missing {p!r})")
+        out[p] = _parse_bound(p, bounds[p], design[p], ranges[p])
+    return out
+
+
+def _parse_move_limits(moves, params) -> dict:
+    if not isinstance(moves, Mapping):
+        raise _err("move_limits", moves, "a mapping {parameter: absolute step}")
+    out = {}
+    for p in params:
+        if p not in moves:
+            raise _err("move_limits", dict(moves), f"given for every parameter (missing {p!r})")
+        out[p] = _positive(f"move_limits.{p}", moves[p])
+    return out
+
+
+def _parse_free(free, params) -> dict:
+    if free is None:
+        return {"default": list(params), "overrides": []}
+    if not isinstance(free, Mapping):
+        return {"default": _names("free", free, params), "overrides": []}
+    extra = sorted(set(free) - {"default", "overrides"})
+    if extra:
+        raise _err("free", dict(free), f"a list, or a mapping with keys default, overrides (unknown {extra})")
+    default = _names("free.default", free.get("default", params), params)
+    ov = free.get("overrides") or {}
+    if not isinstance(ov, Mapping):
+        raise _err("free.overrides", ov, "a mapping {cycle or 'lo-hi': [names]}")
+    overrides = sorted((*_cycle_range(k), _names(f"free.overrides[{k!r}]", names, params))
+                       for k, names in ov.items())
+    for (_, a1, _), (b0, _, _) in zip(overrides, overrides[1:]):
+        if b0 <= a1:
+            raise _err("free.overrides", dict(ov), "non-overlapping cycle ranges")
+    return {"default": default, "overrides": overrides}
+
+
+def _parse_convergence(conv, params, move_limits) -> dict:
+    tol_default = {p: 1e-3 * move_limits[p] for p in params}
+    if conv is None:
+        return {"tol": tol_default, "cycles": 2}
+    if not isinstance(conv, Mapping) or set(conv) - {"tol", "cycles"}:
+        raise _err("convergence", conv, "a mapping with keys tol, cycles")
+    tol = conv.get("tol", tol_default)
+    if isinstance(tol, Mapping):
+        bad = [p for p in tol if p not in params]
+        if bad:
+            raise _err("convergence.tol", dict(tol), f"keyed by parameters (unknown {bad})")
+        tol = {p: tol.get(p, tol_default[p]) for p in params}
+    else:
+        tol = {p: tol for p in params}
+    tol = {p: _positive(f"convergence.tol.{p}", t) for p, t in tol.items()}
+    return {"tol": tol, "cycles": _count("convergence.cycles", conv.get("cycles", 2), 1)}
+
+
+def _parse_no_progress(npg):
+    if npg is None or npg is False:
+        return None
+    if not isinstance(npg, Mapping) or set(npg) - {"cycles", "tol"} or "cycles" not in npg:
+        raise _err("no_progress", npg, "null or a mapping with keys cycles (required), tol")
+    return {"cycles": _count("no_progress.cycles", npg["cycles"], 1),
+            "tol": _non_negative("no_progress.tol", npg.get("tol", 0.0))}
+
+
+def _parse_weighting(weighting):
+    if not (weighting in WEIGHTINGS or (_finite(weighting) and weighting > 0)):
+        raise _err("weighting", weighting, f"one of {WEIGHTINGS} or a time scale omega_ref > 0 [rad/s]")
+    return weighting
+
+
+def _parse_output_weights(Q, model, design):
+    try:
+        sens._weights(model, design, Q)
+    except ValueError as exc:
+        raise _err("Q", Q, f"valid output weights ({exc})") from None
+    return Q
+
+
+def _check_keys(settings: Mapping) -> None:
     if not isinstance(settings, Mapping):
         raise ValueError(f"invalid tailoring settings {settings!r}: must be a mapping")
     unknown = sorted(set(settings) - set(_REQUIRED) - set(_OPTIONAL))
@@ -241,170 +442,74 @@ def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
     missing = [k for k in _REQUIRED if k not in settings]
     if missing:
         raise ValueError(f"missing tailoring setting(s) {missing}")
-    design = sens._validate_design(model, design0)
+
+
+def parse_settings(model, design0: Mapping, settings: Mapping) -> TailoringSettings:
+    """Check tailoring settings, one parser per key, and fill in defaults.
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+        Its :func:`aeroservo.models.design_ranges` give the parameters and their valid bounds.
+    design0 : mapping
+        Initial design (:func:`aeroservo.sensitivity.check_design`).
+    settings : mapping
+        See :func:`tailor`.
+
+    Returns
+    -------
+    TailoringSettings
+
+    Raises
+    ------
+    ValueError
+        Naming the offending key, its value and what it must be.
+    """
+    _check_keys(settings)
+    design = sens.check_design(model, design0)
     s = {**_OPTIONAL, **dict(settings)}
-    out: dict = {}
+    speeds = _parse_speeds(s["speeds"])
+    params = _parse_parameters(s["parameters"], model, design)
+    bounds = _parse_bounds(s["bounds"], params, model, design)
+    moves = _parse_move_limits(s["move_limits"], params)
+    return TailoringSettings(
+        speeds=speeds, parameters=params, bounds=bounds, move_limits=moves,
+        free=_parse_free(s["free"], params),
+        max_cycles=_count("max_cycles", s["max_cycles"], 0, " (0: evaluate the initial design only)"),
+        convergence=_parse_convergence(s["convergence"], params, moves),
+        no_progress=_parse_no_progress(s["no_progress"]),
+        rho=_positive("rho", s["rho"]),
+        weighting=_parse_weighting(s["weighting"]),
+        time_unit=_choice("time_unit", s["time_unit"], sens.TIME_UNITS),
+        constraint_margin=_non_negative("constraint_margin", s["constraint_margin"]),
+        objective_rule=_choice("objective_rule", s["objective_rule"], OBJECTIVE_RULES),
+        indeterminate=_choice("indeterminate", s["indeterminate"], INDETERMINATE_POLICIES),
+        R=_positive("R", s["R"]),
+        Q=_parse_output_weights(s["Q"], model, design))
 
-    speeds = s["speeds"]
-    if isinstance(speeds, (str, bytes)) or not isinstance(speeds, (Sequence, np.ndarray)) or len(speeds) == 0:
-        raise _err("speeds", speeds, "a non-empty list of airspeeds U/(b omega_h)")
-    if not all(_finite(u) and u >= 0 for u in speeds):
-        raise _err("speeds", speeds, "finite airspeeds >= 0")
-    sp = sorted(float(u) for u in speeds)
-    if len(set(sp)) != len(sp):
-        raise _err("speeds", speeds, "distinct airspeeds")
-    out["speeds"] = sp
 
-    params = s["parameters"]
-    if isinstance(params, str) or not isinstance(params, Sequence) or not params:
-        raise _err("parameters", params, "a non-empty list of design parameter names")
-    kind = sens._model_kind(model)
-    allowed = sens.DESIGN_PARAMETERS[kind]
-    bad = [p for p in params if p not in allowed]
-    if bad:
-        raise _err("parameters", params, f"names from {list(allowed)} for a {kind} (unknown: {bad})")
-    if len(set(params)) != len(params):
-        raise _err("parameters", params, "distinct names")
-    absent = [p for p in params if p not in design]
-    if absent:
-        raise _err("parameters", params, f"names present in design0 (missing there: {absent})")
-    params = list(params)
-    out["parameters"] = params
+def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
+    """Check tailoring settings and fill in defaults; :func:`parse_settings` as a dict.
 
-    bounds = s["bounds"]
-    if not isinstance(bounds, Mapping):
-        raise _err("bounds", bounds, "a mapping {parameter: [lower, upper]}")
-    out["bounds"] = {}
-    for p in params:
-        if p not in bounds:
-            raise _err("bounds", dict(bounds), f"given for every parameter (missing {p!r})")
-        b = bounds[p]
-        key = f"bounds.{p}"
-        if isinstance(b, str) or not isinstance(b, Sequence) or len(b) != 2:
-            raise _err(key, b, "[lower, upper]")
-        lo, hi = b
-        if not all(isinstance(v, numbers.Real) and not isinstance(v, bool) and not np.isnan(v) for v in b):
-            raise _err(key, b, "two numbers (+-inf allowed)")
-        lo, hi = float(lo), float(hi)
-        if not lo < hi:
-            raise _err(key, b, "[lower, upper] with lower < upper")
-        if not lo <= design[p] <= hi:
-            raise _err(key, b, f"bounds containing design0's {p} = {design[p]:g}")
-        inside = {"a_e": (lo > -1.0 and hi < 1.0, "inside (-1, 1) semichords"),
-                  "U_des": (lo > 0.0, "inside (0, inf)"),
-                  "x_bar": (lo > 1.0, "inside (1, inf)"),
-                  "Q_theta": (lo >= 0.0, "inside [0, inf)")}[p]
-        if not inside[0]:
-            raise _err(key, b, inside[1])
-        if p == "x_bar" and hasattr(model, "x_tail"):
-            limit = model.x_tail - model.tail_ratio - 1.0
-            if not hi < limit:
-                raise _err(key, b, f"below x_tail - tail_ratio - 1 = {limit:g} (wing ahead of the tail)")
-        out["bounds"][p] = (lo, hi)
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+    design0 : mapping
+        Initial design (:func:`aeroservo.sensitivity.check_design`).
+    settings : mapping
+        See :func:`tailor`.
 
-    moves = s["move_limits"]
-    if not isinstance(moves, Mapping):
-        raise _err("move_limits", moves, "a mapping {parameter: absolute step}")
-    out["move_limits"] = {}
-    for p in params:
-        if p not in moves:
-            raise _err("move_limits", dict(moves), f"given for every parameter (missing {p!r})")
-        if not (_finite(moves[p]) and moves[p] > 0):
-            raise _err(f"move_limits.{p}", moves[p], "a finite number > 0")
-        out["move_limits"][p] = float(moves[p])
+    Returns
+    -------
+    dict
+        :meth:`TailoringSettings.as_dict`.
 
-    free = s["free"]
-    if free is None:
-        out["free"] = {"default": list(params), "overrides": []}
-    elif isinstance(free, Mapping):
-        extra = sorted(set(free) - {"default", "overrides"})
-        if extra:
-            raise _err("free", dict(free), f"a list, or a mapping with keys default, overrides (unknown {extra})")
-        default = _names("free.default", free.get("default", params), params)
-        overrides = []
-        ov = free.get("overrides") or {}
-        if not isinstance(ov, Mapping):
-            raise _err("free.overrides", ov, "a mapping {cycle or 'lo-hi': [names]}")
-        for k, names in ov.items():
-            lo, hi = _cycle_range(k)
-            overrides.append((lo, hi, _names(f"free.overrides[{k!r}]", names, params)))
-        overrides.sort()
-        for (_, a1, _), (b0, _, _) in zip(overrides, overrides[1:]):
-            if b0 <= a1:
-                raise _err("free.overrides", dict(ov), "non-overlapping cycle ranges")
-        out["free"] = {"default": default, "overrides": overrides}
-    else:
-        out["free"] = {"default": _names("free", free, params), "overrides": []}
-
-    mc = s["max_cycles"]
-    if not (isinstance(mc, numbers.Integral) and not isinstance(mc, bool) and mc >= 0):
-        raise _err("max_cycles", mc, "an integer >= 0 (0: evaluate the initial design only)")
-    out["max_cycles"] = int(mc)
-
-    conv = s["convergence"]
-    tol_default = {p: 1e-3 * out["move_limits"][p] for p in params}
-    if conv is None:
-        out["convergence"] = {"tol": tol_default, "cycles": 2}
-    else:
-        if not isinstance(conv, Mapping) or set(conv) - {"tol", "cycles"}:
-            raise _err("convergence", conv, "a mapping with keys tol, cycles")
-        tol = conv.get("tol", tol_default)
-        if isinstance(tol, Mapping):
-            bad = [p for p in tol if p not in params]
-            if bad:
-                raise _err("convergence.tol", dict(tol), f"keyed by parameters (unknown {bad})")
-            tol = {p: tol.get(p, tol_default[p]) for p in params}
-        else:
-            tol = {p: tol for p in params}
-        for p, t in tol.items():
-            if not (_finite(t) and t > 0):
-                raise _err(f"convergence.tol.{p}", t, "a finite number > 0")
-        cyc = conv.get("cycles", 2)
-        if not (isinstance(cyc, numbers.Integral) and not isinstance(cyc, bool) and cyc >= 1):
-            raise _err("convergence.cycles", cyc, "an integer >= 1")
-        out["convergence"] = {"tol": {p: float(t) for p, t in tol.items()}, "cycles": int(cyc)}
-
-    npg = s["no_progress"]
-    if npg is None or npg is False:
-        out["no_progress"] = None
-    else:
-        if not isinstance(npg, Mapping) or set(npg) - {"cycles", "tol"} or "cycles" not in npg:
-            raise _err("no_progress", npg, "null or a mapping with keys cycles (required), tol")
-        cyc = npg["cycles"]
-        if not (isinstance(cyc, numbers.Integral) and not isinstance(cyc, bool) and cyc >= 1):
-            raise _err("no_progress.cycles", cyc, "an integer >= 1")
-        t = npg.get("tol", 0.0)
-        if not (_finite(t) and t >= 0):
-            raise _err("no_progress.tol", t, "a finite number >= 0")
-        out["no_progress"] = {"cycles": int(cyc), "tol": float(t)}
-
-    if not (_finite(s["rho"]) and s["rho"] > 0):
-        raise _err("rho", s["rho"], "a finite number > 0")
-    out["rho"] = float(s["rho"])
-    if not (s["weighting"] in WEIGHTINGS or (_finite(s["weighting"]) and s["weighting"] > 0)):
-        raise _err("weighting", s["weighting"], f"one of {WEIGHTINGS} or a time scale omega_ref > 0 [rad/s]")
-    out["weighting"] = s["weighting"]
-    if s["time_unit"] not in sens.TIME_UNITS:
-        raise _err("time_unit", s["time_unit"], f"one of {sens.TIME_UNITS}")
-    out["time_unit"] = s["time_unit"]
-    if not (_finite(s["constraint_margin"]) and s["constraint_margin"] >= 0):
-        raise _err("constraint_margin", s["constraint_margin"], "a finite number >= 0")
-    out["constraint_margin"] = float(s["constraint_margin"])
-    if s["objective_rule"] not in OBJECTIVE_RULES:
-        raise _err("objective_rule", s["objective_rule"], f"one of {OBJECTIVE_RULES}")
-    out["objective_rule"] = s["objective_rule"]
-    if s["indeterminate"] not in INDETERMINATE_POLICIES:
-        raise _err("indeterminate", s["indeterminate"], f"one of {INDETERMINATE_POLICIES}")
-    out["indeterminate"] = s["indeterminate"]
-    if not (_finite(s["R"]) and s["R"] > 0):
-        raise _err("R", s["R"], "a finite number > 0")
-    out["R"] = float(s["R"])
-    out["Q"] = s["Q"]
-    try:
-        sens._weights(model, design, out["Q"])
-    except ValueError as exc:
-        raise _err("Q", out["Q"], f"valid output weights ({exc})") from None
-    return out
+    Raises
+    ------
+    ValueError
+        Naming the offending key.
+    """
+    return parse_settings(model, design0, settings).as_dict()
 
 
 def _free_for_cycle(free: Mapping, cycle: int) -> list:
@@ -585,6 +690,181 @@ class _Defective(Exception):
     pass
 
 
+@dataclass(frozen=True)
+class _Evaluation:
+    """A design's law, its index at every speed, the speeds' states and the stability boundaries."""
+
+    law: object
+    results: list
+    states: dict
+    boundaries: object  # StabilityBoundaries, or None when the law failed
+
+
+def _evaluate(model, design, st: TailoringSettings) -> _Evaluation:
+    """Step 1: synthesise the law at U_des, evaluate F_sj at every speed and classify the speeds."""
+    law = sens.synthesise_law(model, design, Q=st.Q, R=st.R, weighting=st.weighting)
+    results = [sens.evaluate_index(law, u, rho=st.rho, time_unit=st.time_unit) for u in st.speeds]
+    if not law.ok:
+        return _Evaluation(law, results, {u: "lqr_failed" for u in st.speeds}, None)
+    between, sb = _between_flags(model, design, law.G, st.speeds)
+    states = {u: classify_speed(r.F, r.sigma_max, fl) for u, r, fl in zip(st.speeds, results, between)}
+    return _Evaluation(law, results, states, sb)
+
+
+def _history_row(cycle, design, ev: _Evaluation, st: TailoringSettings, to_seconds) -> dict:
+    """The history row of an evaluated design, its LP columns not yet filled (``tailor`` lists them)."""
+    params, speeds, sb = st.parameters, st.speeds, ev.boundaries
+    row: dict = {"cycle": cycle, **{p: design[p] for p in params}}
+    row.update({k: v for k, v in design.items() if k not in params})
+    row.update({f"F_s(U={_fmt(u)}) [-]": r.F for u, r in zip(speeds, ev.results)})
+    row.update({f"sigma_max(U={_fmt(u)}) [1/s]": r.sigma_max * to_seconds for u, r in zip(speeds, ev.results)})
+    row.update({f"state(U={_fmt(u)})": ev.states[u] for u in speeds})
+    row.update({f"dF_s(U={_fmt(u)})/d{p}": r.gradient[p] for u, r in zip(speeds, ev.results) for p in params})
+    row.update({"objective_U [-]": np.nan, "lp_status": "not_solved", "active_constraints": "",
+                "predicted_dF_k [-]": np.nan, "achieved_dF_k [-]": np.nan, "free_parameters": "",
+                "constrained": "", "step_applied": False, **{f"d{p}": 0.0 for p in params},
+                "lqr_status": ev.law.lqr_status,
+                "stable_up_to [-]": (_stable_up_to(sb, ev.results[0].sigma_max, speeds[0])
+                                     if sb is not None else np.nan),
+                "crossings": "; ".join(f"{c.kind} {c.direction} {c.U:.4f}" for c in sb.crossings)
+                if sb is not None else "", "note": ""})
+    if sb is not None and not sb.consistent:
+        row["note"] = f"stability boundaries inconsistent: {sb.message}"
+    return row
+
+
+def _objective_index(rule: str, speeds, ev: _Evaluation):
+    """Step 2: index of the objective speed U_k under ``objective_rule``, or None if none qualifies."""
+    if rule == "interval":
+        cand = [i for i, u in enumerate(speeds) if ev.states[u] in ("unstable", "unstable_between")]
+    elif rule == "unstable":
+        cand = [i for i, u in enumerate(speeds) if ev.states[u] == "unstable"]
+    else:
+        cand = [i for i, r in enumerate(ev.results) if r.F >= 0]
+    return cand[0] if cand else None
+
+
+def _constraint_policy(st: TailoringSettings, u, r, certified) -> str:
+    """How speed ``u`` below U_k is constrained: ``"index"``, ``"eigenvalues"`` or ``"ignore"``."""
+    if r.F < 0:  # stable, or unstable_between with a certified point (rule "unstable")
+        return "index"
+    # indeterminate at the point (an unstable speed below U_k cannot exist)
+    if st.indeterminate == "auto":
+        return "index" if u in certified else "eigenvalues"
+    return st.indeterminate
+
+
+def _constraints(st: TailoringSettings, results, k, certified, free, move):
+    """Step 3: linearised constraints of the speeds below U_k, their labels and kinds.
+
+    Raises _Defective when a derivative the LP needs does not exist.
+    """
+    params, margin = st.parameters, st.constraint_margin
+    if not results[k].ok:
+        raise _Defective(f"objective U = {_fmt(st.speeds[k])}: {results[k].message}")
+    cons, labels, kinds = [], [], []
+    for u, r in zip(st.speeds[:k], results[:k]):
+        policy = _constraint_policy(st, u, r, certified)
+        if policy == "index":
+            if not r.ok:
+                raise _Defective(f"constraint U = {_fmt(u)}: {r.message}")
+            cons.append((r.F + margin, np.array([r.gradient[p] for p in params])))
+            labels.append(f"F_s(U={_fmt(u)}) <= {_fmt(-margin) if margin else '0'}")
+            kinds.append(f"{_fmt(u)}:F")
+        elif policy == "eigenvalues":
+            for val, g, lab in _critical_eigen_constraints(r, params, free, move, margin, u):
+                cons.append((val, g))
+                labels.append(lab)
+                kinds.append(f"{_fmt(u)}:sigma")
+    return cons, labels, kinds
+
+
+def _cycle_lp(st: TailoringSettings, design, objective, constraints, labels, free, row) -> LPResult:
+    """Step 4: the LP of Eq. 14 at the current design, recorded in the history row."""
+    params = st.parameters
+    move = np.array([st.move_limits[p] for p in params])
+    lp = solve_design_lp([design[p] for p in params], np.array([objective.gradient[p] for p in params]),
+                         constraints, [st.bounds[p] for p in params], move, free, names=params,
+                         constraint_labels=labels)
+    row["lp_status"] = lp.status
+    row["active_constraints"] = "; ".join(lp.active)
+    row["predicted_dF_k [-]"] = lp.predicted
+    for p, d in zip(params, lp.dp):
+        row[f"d{p}"] = float(d)
+    if lp.message:
+        row["note"] = lp.message
+    return lp
+
+
+@dataclass
+class _StopRules:
+    """Step 6: the counters of the ``converged``, ``no_progress`` and ``max_cycles`` stops."""
+
+    small_steps: int = 0  # consecutive LPs with every |dp_i| < tol_i
+    stall: int = 0  # consecutive cycles without progress at the same objective speed
+    best_F: float = np.inf
+    streak_U: float | None = None
+
+    def track_objective(self, Uk, Fk, no_progress) -> None:
+        """Bookkeeping of F_sk at the objective speed, before the LP is solved."""
+        if Uk != self.streak_U:
+            self.streak_U, self.best_F, self.stall = Uk, Fk, 0
+        elif Fk < self.best_F - (no_progress["tol"] if no_progress else 0.0):
+            self.best_F, self.stall = Fk, 0
+        else:
+            self.stall += 1
+            self.best_F = min(self.best_F, Fk)
+
+    def after_lp(self, dp, st: TailoringSettings, cycle: int) -> str:
+        """The stop reason once the LP is solved (the LP is then an estimate), or "" to go on."""
+        tol = np.array([st.convergence["tol"][p] for p in st.parameters])
+        self.small_steps = self.small_steps + 1 if np.all(np.abs(dp) < tol) else 0
+        if self.small_steps >= st.convergence["cycles"]:
+            return "converged"
+        if st.no_progress and self.stall >= st.no_progress["cycles"]:
+            return f"no_progress: F_s(U={_fmt(self.streak_U)}) not improved for {self.stall} cycles"
+        if cycle >= st.max_cycles:
+            return "max_cycles"
+        return ""
+
+
+def _plan_step(st: TailoringSettings, ev: _Evaluation, design, cycle, row, certified, rules) -> tuple:
+    """Steps 2-4 and 6 for an evaluated design: ``(stop_reason, lp)``, stop_reason "" to apply lp."""
+    if not ev.law.ok:
+        row["note"] = (f"lqr_failed: LQR at U_des = {design['U_des']:g} failed ({ev.law.lqr_status}): "
+                       f"{ev.law.lqr_message}")
+        return row["note"], None
+    certified.update(u for u, r in zip(st.speeds, ev.results) if r.F < 0)
+    k = _objective_index(st.objective_rule, st.speeds, ev)
+    if k is None:
+        return "all_stable", None
+    row["objective_U [-]"] = st.speeds[k]
+    rules.track_objective(st.speeds[k], ev.results[k].F, st.no_progress)
+    free_names = _free_for_cycle(st.free, cycle + 1)
+    free = np.array([p in free_names for p in st.parameters])
+    row["free_parameters"] = ",".join(free_names)
+    move = np.array([st.move_limits[p] for p in st.parameters])
+    try:
+        cons, labels, kinds = _constraints(st, ev.results, k, certified, free, move)
+    except _Defective as exc:
+        row["note"] = f"defective_eigenvalue: {exc}"
+        return row["note"], None
+    row["constrained"] = ",".join(dict.fromkeys(kinds))
+    lp = _cycle_lp(st, design, ev.results[k], cons, labels, free, row)
+    if lp.status == "failed":
+        return f"lp_failed: {lp.message}", None
+    return rules.after_lp(lp.dp, st, cycle), lp
+
+
+def _apply_step(design, st: TailoringSettings, dp) -> dict:
+    """Step 5: the next design, ``p + dp`` held inside the side constraints."""
+    new = dict(design)
+    for p, d in zip(st.parameters, dp):
+        lo, hi = st.bounds[p]
+        new[p] = float(np.clip(design[p] + d, lo, hi))
+    return new
+
+
 def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
     """Run the integrated aeroservoelastic tailoring procedure (Eqs. 13-14).
 
@@ -593,22 +873,23 @@ def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
     model : Airfoil or Aircraft
         Base model (its own ``a_e`` and ``x_bar`` are replaced by the design's).
     design0 : mapping
-        Initial design: ``a_e``, ``U_des`` (and ``x_bar``, ``Q_theta`` for an Aircraft).
-        Keys not in ``settings["parameters"]`` stay fixed.
+        Initial design: ``a_e``, ``U_des`` (and ``x_bar``, ``Q_theta`` for an Aircraft), inside
+        the model's ranges (:func:`aeroservo.models.design_ranges`). Keys not in
+        ``settings["parameters"]`` stay fixed.
     settings : mapping
         ``speeds``
             airspeeds U_j [-] at which F_sj is evaluated (e.g. ``[2, 3, ..., 10]``).
         ``parameters``
             ordered names of the LP variables, e.g. ``[a_e, U_des]``.
         ``bounds``
-            ``{name: [lo, hi]}`` side constraints (Eq. 14e).
+            ``{name: [lo, hi]}`` side constraints (Eq. 14e), inside the model's range of each.
         ``move_limits``
             ``{name: step}`` absolute move limits (Eq. 14f).
         ``free`` (optional)
             a list of the names free in every cycle, or ``{default: [...], overrides:
             {"lo-hi" or cycle: [...]}}``; default: every parameter.
         ``max_cycles``
-            steps to apply (history has up to ``max_cycles + 1`` rows).
+            steps to apply, >= 0 (history has up to ``max_cycles + 1`` rows).
         ``convergence`` (optional)
             ``{tol: number or {name: number}, cycles: N}``: stop when every ``|dp_i| < tol_i``
             in N consecutive LPs; default tol = 1e-3 move limit, N = 2.
@@ -643,154 +924,27 @@ def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
         For invalid settings (naming the key) or an invalid design0. Numerical trouble does
         not raise: it stops the run with a ``stop_reason``.
     """
-    st = validate_settings(model, design0, settings)
-    params, speeds = st["parameters"], st["speeds"]
-    design = sens._validate_design(model, design0)
-    move = np.array([st["move_limits"][p] for p in params])
-    bounds = [st["bounds"][p] for p in params]
-    margin = st["constraint_margin"]
-    to_seconds = model.time_scale if st["time_unit"] == "omega_h" else 1.0
+    st = parse_settings(model, design0, settings)
+    design = sens.check_design(model, design0)
+    to_seconds = model.time_scale if st.time_unit == "omega_h" else 1.0
     rows: list[dict] = []
-    certified: set = set()
-    recent_small = 0
-    stall, best_F, streak_U = 0, np.inf, None
-    stop_reason = ""
-    cycle = 0
-    prev = None  # (row index, objective speed, F_k)
+    certified: set = set()  # speeds certified stable (F_sj < 0) at some cycle of the run
+    rules = _StopRules()
+    cycle, previous = 0, None  # previous: (row index, objective speed, F_k) of the applied step
     while True:
-        law = sens.synthesise_law(model, design, Q=st["Q"], R=st["R"], weighting=st["weighting"])
-        results = [sens.evaluate_index(law, u, rho=st["rho"], time_unit=st["time_unit"]) for u in speeds]
-        row: dict = {"cycle": cycle, **{p: design[p] for p in params}}
-        row.update({k: v for k, v in design.items() if k not in params})
-        states, sb = {}, None
-        if law.ok:
-            between, sb = _between_flags(model, design, law.G, speeds)
-            for u, r, fl in zip(speeds, results, between):
-                states[u] = classify_speed(r.F, r.sigma_max, fl)
-        else:
-            states = {u: "lqr_failed" for u in speeds}
-        for u, r in zip(speeds, results):
-            row[f"F_s(U={_fmt(u)}) [-]"] = r.F
-        for u, r in zip(speeds, results):
-            row[f"sigma_max(U={_fmt(u)}) [1/s]"] = r.sigma_max * to_seconds
-        for u in speeds:
-            row[f"state(U={_fmt(u)})"] = states[u]
-        for u, r in zip(speeds, results):
-            for p in params:
-                row[f"dF_s(U={_fmt(u)})/d{p}"] = r.gradient[p]
-        row.update({"objective_U [-]": np.nan, "lp_status": "not_solved", "active_constraints": "",
-                    "predicted_dF_k [-]": np.nan, "achieved_dF_k [-]": np.nan, "free_parameters": "",
-                    "constrained": "", "step_applied": False, **{f"d{p}": 0.0 for p in params},
-                    "lqr_status": law.lqr_status,
-                    "stable_up_to [-]": (_stable_up_to(sb, results[0].sigma_max, speeds[0])
-                                         if sb is not None else np.nan),
-                    "crossings": "; ".join(f"{c.kind} {c.direction} {c.U:.4f}" for c in sb.crossings)
-                    if sb is not None else "", "note": ""})
-        if sb is not None and not sb.consistent:
-            row["note"] = f"stability boundaries inconsistent: {sb.message}"
-        # achieved change of the previous cycle's objective
-        if prev is not None:
-            i_prev, u_prev, F_prev = prev
-            rows[i_prev]["achieved_dF_k [-]"] = results[speeds.index(u_prev)].F - F_prev
+        evaluation = _evaluate(model, design, st)
+        row = _history_row(cycle, design, evaluation, st, to_seconds)
+        if previous is not None:  # achieved change of the previous cycle's objective
+            i_prev, u_prev, F_prev = previous
+            rows[i_prev]["achieved_dF_k [-]"] = evaluation.results[st.speeds.index(u_prev)].F - F_prev
         rows.append(row)
-        prev = None
-        if not law.ok:
-            stop_reason = f"lqr_failed: LQR at U_des = {design['U_des']:g} failed ({law.lqr_status}): {law.lqr_message}"
-            row["note"] = stop_reason
+        stop_reason, lp = _plan_step(st, evaluation, design, cycle, row, certified, rules)
+        if stop_reason:
             break
-        for u, r in zip(speeds, results):
-            if r.F < 0:
-                certified.add(u)
-        # objective speed
-        if st["objective_rule"] == "interval":
-            cand = [i for i, u in enumerate(speeds) if states[u] in ("unstable", "unstable_between")]
-        elif st["objective_rule"] == "unstable":
-            cand = [i for i, u in enumerate(speeds) if states[u] == "unstable"]
-        else:
-            cand = [i for i, r in enumerate(results) if r.F >= 0]
-        if not cand:
-            stop_reason = "all_stable"
-            break
-        k = cand[0]
-        Uk = speeds[k]
-        row["objective_U [-]"] = Uk
-        Fk = results[k].F
-        # no-progress bookkeeping (before deciding to solve)
-        npg = st["no_progress"]
-        if Uk != streak_U:
-            streak_U, best_F, stall = Uk, Fk, 0
-        elif Fk < best_F - (npg["tol"] if npg else 0.0):
-            best_F, stall = Fk, 0
-        else:
-            stall += 1
-            best_F = min(best_F, Fk)
-        free_names = _free_for_cycle(st["free"], cycle + 1)
-        free = np.array([p in free_names for p in params])
-        row["free_parameters"] = ",".join(free_names)
-        # constraints for speeds below U_k
-        cons, labels, kinds = [], [], []
-        try:
-            if not results[k].ok:
-                raise _Defective(f"objective U = {_fmt(Uk)}: {results[k].message}")
-            for j in range(k):
-                u, r = speeds[j], results[j]
-                certain = r.F < 0  # stable, or unstable_between with a certified point (rule "unstable")
-                if certain:
-                    policy = "index"
-                else:  # indeterminate at the point (an unstable speed below U_k cannot exist)
-                    policy = st["indeterminate"]
-                    if policy == "auto":
-                        policy = "index" if u in certified else "eigenvalues"
-                if policy == "ignore":
-                    continue
-                if policy == "index":
-                    if not r.ok:
-                        raise _Defective(f"constraint U = {_fmt(u)}: {r.message}")
-                    cons.append((r.F + margin, np.array([r.gradient[p] for p in params])))
-                    labels.append(f"F_s(U={_fmt(u)}) <= {_fmt(-margin) if margin else '0'}")
-                    kinds.append(f"{_fmt(u)}:F")
-                else:
-                    for val, g, lab in _critical_eigen_constraints(r, params, free, move, margin, u):
-                        cons.append((val, g))
-                        labels.append(lab)
-                        kinds.append(f"{_fmt(u)}:sigma")
-        except _Defective as exc:
-            stop_reason = f"defective_eigenvalue: {exc}"
-            row["note"] = stop_reason
-            break
-        row["constrained"] = ",".join(dict.fromkeys(kinds))
-        ck = np.array([results[k].gradient[p] for p in params])
-        lp = solve_design_lp([design[p] for p in params], ck, cons, bounds, move, free, names=params,
-                             constraint_labels=labels)
-        row["lp_status"] = lp.status
-        row["active_constraints"] = "; ".join(lp.active)
-        row["predicted_dF_k [-]"] = lp.predicted
-        for p, d in zip(params, lp.dp):
-            row[f"d{p}"] = float(d)
-        if lp.message:
-            row["note"] = lp.message
-        if lp.status == "failed":
-            stop_reason = f"lp_failed: {lp.message}"
-            break
-        # stopping rules that leave the LP as an estimate
-        tol = np.array([st["convergence"]["tol"][p] for p in params])
-        recent_small = recent_small + 1 if np.all(np.abs(lp.dp) < tol) else 0
-        if recent_small >= st["convergence"]["cycles"]:
-            stop_reason = "converged"
-            break
-        if npg and stall >= npg["cycles"]:
-            stop_reason = (f"no_progress: F_s(U={_fmt(Uk)}) not improved for {stall} cycles")
-            break
-        if cycle >= st["max_cycles"]:
-            stop_reason = "max_cycles"
-            break
-        # apply the step
-        new = dict(design)
-        for p, d, (lo, hi) in zip(params, lp.dp, bounds):
-            new[p] = float(np.clip(design[p] + d, lo, hi))
+        Uk = row["objective_U [-]"]
+        previous = (len(rows) - 1, Uk, evaluation.results[st.speeds.index(Uk)].F)
+        design = _apply_step(design, st, lp.dp)
         row["step_applied"] = True
-        prev = (len(rows) - 1, Uk, Fk)
-        design = new
         cycle += 1
-    history = pd.DataFrame(rows)
-    return TailoringRun(history=history, final_design=dict(design), stop_reason=stop_reason, settings=st)
+    return TailoringRun(history=pd.DataFrame(rows), final_design=dict(design), stop_reason=stop_reason,
+                        settings=st.as_dict())
