@@ -1,6 +1,7 @@
 """The configuration and the studies are read as written, or rejected at start-up naming the file,
 line and column or the key, before any job and leaving nothing behind (issue 11, sections 2 and 6)."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -11,6 +12,7 @@ import yaml
 
 from aeroservo.cases import airfoil_from_config, aircraft_from_config, control_settings, tailoring_settings
 from aeroservo.control import cost_grid
+from aeroservo.models import Aircraft
 from aeroservo.tailoring import validate_settings
 from aeroservo.products import udes_label
 from config_checks import ConfigError, config_errors, load_yaml
@@ -104,6 +106,23 @@ def test_q_theta_is_the_aircraft_body_pitch_weight_and_the_airfoil_runs_without_
     for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):
         entry = c["tailoring"][run]
         validate_settings(model, entry["design0"], tailoring_settings(entry, c["control"], c["assumptions"], model))
+
+
+def test_design_parameter_ranges_have_one_source_the_model_classes():
+    run = SCHEMA["definitions"]["tailoring_run"]["properties"]
+    design0 = run["design0"]["properties"]
+    names = list(Aircraft().design_ranges())
+    assert list(design0) == names and run["settings"]["properties"]["parameters"]["items"]["enum"] == names
+    assert all(spec == {"type": "number"} for spec in design0.values()), "numeric ranges belong to the models"
+
+
+def test_a_design0_outside_the_model_range_is_rejected_naming_key_and_range():
+    c = _parsed("design0: {a_e: -0.4, x_bar: 5.0", "design0: {a_e: -0.4, x_bar: 9.5")
+    assert config_errors(c, SCHEMA) == []  # the schema leaves the range to the model
+    aircraft = aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"])
+    entry = c["tailoring"]["aircraft"]
+    with pytest.raises(ValueError, match=re.escape("design x_bar = 9.5: must be in (1, 9) semichords")):
+        validate_settings(aircraft, entry["design0"], tailoring_settings(entry, c["control"], c["assumptions"], aircraft))
 
 
 # --- YAML files: strict reading, named by file, line and column -------------------------------

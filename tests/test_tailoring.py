@@ -1,11 +1,14 @@
 """The design cycle of Eq. 14: the LP step, settings validation and short airfoil runs."""
+import re
 import time
 
 import numpy as np
 import pytest
 
-from aeroservo import Airfoil, PolynomialStateSpace
-from aeroservo.tailoring import classify_speed, solve_design_lp, tailor, validate_settings
+from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
+from aeroservo.models import DesignRange, design_ranges
+from aeroservo.sensitivity import check_design
+from aeroservo.tailoring import TailoringSettings, classify_speed, parse_settings, solve_design_lp, tailor, validate_settings
 
 START = {"a_e": -0.4, "U_des": 6.0}
 SPEEDS = list(range(2, 11))
@@ -259,6 +262,111 @@ def test_bad_settings_name_the_key(change, key):
     s = airfoil_settings(**change)
     with pytest.raises(ValueError, match=key.replace(".", r"\.").replace("[", r"\[")):
         validate_settings(Airfoil(), START, s)
+
+
+AIRCRAFT_START = {"a_e": -0.4, "x_bar": 5.0, "U_des": 6.0, "Q_theta": 1.0}
+
+
+def aircraft_settings(**changes):
+    return airfoil_settings(**{
+        "parameters": ["a_e", "x_bar", "U_des", "Q_theta"],
+        "bounds": {"a_e": [-0.6, 0.2], "x_bar": [3.0, 7.0], "U_des": [3.0, 9.0], "Q_theta": [0.01, 10.0]},
+        "move_limits": {"a_e": 0.02, "x_bar": 0.25, "U_des": 0.25, "Q_theta": 0.25}, **changes})
+
+
+@pytest.mark.parametrize("model, settings, message", [
+    # each parser names the key, the value and the valid range
+    (Airfoil(), airfoil_settings(max_cycles=-1), "max_cycles = -1: must be an integer >= 0"),
+    (Airfoil(), airfoil_settings(max_cycles=2.0), "max_cycles = 2.0: must be an integer >= 0"),
+    (Airfoil(), airfoil_settings(convergence={"cycles": 0}), "convergence.cycles = 0: must be an integer >= 1"),
+    (Airfoil(), airfoil_settings(convergence={"tol": {"a_e": 0.0}}),
+     "convergence.tol.a_e = 0.0: must be a finite number > 0"),
+    (Airfoil(), airfoil_settings(no_progress={"cycles": 0}), "no_progress.cycles = 0: must be an integer >= 1"),
+    (Airfoil(), airfoil_settings(no_progress={"cycles": 2, "tol": -1.0}),
+     "no_progress.tol = -1.0: must be a finite number >= 0"),
+    (Airfoil(), airfoil_settings(rho=0.0), "rho = 0.0: must be a finite number > 0"),
+    (Airfoil(), airfoil_settings(R=float("nan")), "R = nan: must be a finite number > 0"),
+    (Airfoil(), airfoil_settings(constraint_margin=-0.1), "constraint_margin = -0.1: must be a finite number >= 0"),
+    (Airfoil(), airfoil_settings(move_limits={"a_e": 0.02, "U_des": -1}), "move_limits.U_des = -1: must be a finite number > 0"),
+    (Airfoil(), airfoil_settings(time_unit="hours"), "time_unit = 'hours': must be one of ('seconds', 'omega_h')"),
+    (Airfoil(), airfoil_settings(objective_rule="lowest"),
+     "objective_rule = 'lowest': must be one of ('interval', 'unstable', 'index')"),
+    (Airfoil(), airfoil_settings(speeds=[2, -1]), "speeds = [2, -1]: must be finite airspeeds >= 0"),
+    (Airfoil(), airfoil_settings(free={"default": ["a_e"], "overrides": {"0": ["a_e"]}}),
+     "free.overrides key = '0': must be a range lo-hi with 1 <= lo <= hi"),
+    # bounds must lie inside the model's own range of each parameter (models.design_ranges)
+    (Airfoil(), airfoil_settings(bounds={"a_e": [-0.6, 0.7], "U_des": [3, 9]}),
+     "bounds.a_e = [-0.6, 0.7]: must be inside the range of a_e: in (-1, 0.6) semichords"),
+    (Airfoil(), airfoil_settings(bounds={"a_e": [-0.6, 0.2], "U_des": [0, 9]}),
+     "bounds.U_des = [0, 9]: must be inside the range of U_des: in (0, inf)"),
+    (Aircraft(), aircraft_settings(bounds={"a_e": [-0.6, 0.2], "x_bar": [3.0, 9.0], "U_des": [3.0, 9.0],
+                                           "Q_theta": [0.01, 10.0]}),
+     "bounds.x_bar = [3.0, 9.0]: must be inside the range of x_bar: in (1, 9) semichords"),
+    (Aircraft(tail_ratio=1.0), aircraft_settings(bounds={"a_e": [-0.6, 0.2], "x_bar": [3.0, 8.0],
+                                                         "U_des": [3.0, 9.0], "Q_theta": [0.01, 10.0]}),
+     "in (1, 8) semichords"),
+    (Aircraft(), aircraft_settings(bounds={"a_e": [-0.6, 0.2], "x_bar": [3.0, 7.0], "U_des": [3.0, 9.0],
+                                           "Q_theta": [-1.0, 10.0]}),
+     "bounds.Q_theta = [-1.0, 10.0]: must be inside the range of Q_theta: in [0, inf)"),
+])
+def test_settings_parsers_name_the_key_and_the_valid_range(model, settings, message):
+    start = AIRCRAFT_START if isinstance(model, Aircraft) else START
+    with pytest.raises(ValueError, match=re.escape(message)):
+        parse_settings(model, start, settings)
+
+
+def test_settings_are_a_frozen_object_and_validate_settings_its_dict():
+    st = parse_settings(Airfoil(), START, airfoil_settings(max_cycles=0))
+    assert isinstance(st, TailoringSettings) and st.max_cycles == 0 and st.speeds == [float(u) for u in SPEEDS]
+    with pytest.raises(AttributeError):
+        st.rho = 2.0
+    assert validate_settings(Airfoil(), START, airfoil_settings(max_cycles=0)) == st.as_dict()
+
+
+def test_max_cycles_zero_evaluates_the_initial_design_only():
+    run = tailor(Airfoil(), START, airfoil_settings(max_cycles=0))
+    assert run.stop_reason == "max_cycles" and list(run.history["cycle"]) == [0]
+    assert not run.history["step_applied"].any() and run.final_design == START
+
+
+@pytest.mark.parametrize("model, design, message", [
+    (Airfoil(), {"a_e": 0.7, "U_des": 6.0}, "design a_e = 0.7: must be in (-1, 0.6) semichords"),
+    (Airfoil(c=0.8), {"a_e": 0.7, "U_des": 6.0}, None),  # the range follows the model's flap hinge
+    (Airfoil(), {"a_e": -0.4, "U_des": 0.0}, "design U_des = 0.0: must be in (0, inf)"),
+    (Aircraft(tail_ratio=1.0), {**AIRCRAFT_START, "x_bar": 8.0}, "design x_bar = 8.0: must be in (1, 8) semichords"),
+    (Aircraft(), {**AIRCRAFT_START, "Q_theta": -0.5}, "design Q_theta = -0.5: must be in [0, inf)"),
+    (Aircraft(), {"a_e": -0.4, "U_des": 6.0}, "design is missing ['x_bar']"),
+    (Airfoil(), {**START, "x_bar": 5.0}, "invalid design keys ['x_bar']: a Airfoil design has ['a_e', 'U_des']"),
+])
+def test_designs_are_checked_against_the_model_ranges(model, design, message):
+    if message is None:
+        assert check_design(model, design) == design
+        return
+    with pytest.raises(ValueError, match=re.escape(message)):
+        check_design(model, design)
+
+
+def test_model_kind_comes_from_the_model_not_its_class_name():
+    class Wing(Airfoil):  # a subclass is still an airfoil, whatever its name
+        pass
+
+    assert list(design_ranges(Wing())) == ["a_e", "U_des"]
+
+    class NarrowStub(_Uncontrollable):  # a constructed case may state its own ranges
+        def design_ranges(self):
+            return {"a_e": DesignRange(-0.5, 0.5), "U_des": DesignRange(0.0)}
+
+    assert list(design_ranges(_Uncontrollable())) == ["a_e", "U_des"]  # typical-section default
+    assert check_design(_Uncontrollable(), {"a_e": 0.7, "U_des": 1.0})["a_e"] == 0.7
+    with pytest.raises(ValueError, match=re.escape("design a_e = 0.7: must be in (-0.5, 0.5)")):
+        check_design(NarrowStub(), {"a_e": 0.7, "U_des": 1.0})
+
+
+def test_model_construction_and_design_checks_share_the_range():
+    with pytest.raises(ValueError, match="a_e = 0.65"):
+        Airfoil(a_e=0.65)
+    assert not Airfoil().design_ranges()["a_e"].contains(0.65)
+    assert Aircraft().design_ranges()["a_e"] == Airfoil().design_ranges()["a_e"]
 
 
 def test_missing_required_setting():

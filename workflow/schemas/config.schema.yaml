@@ -36,12 +36,13 @@ definitions:
     properties:
       design0:
         type: object
+        description: ranges are the model's (aeroservo.models.design_ranges), checked at start-up by validate_settings
         additionalProperties: false
         properties:
-          a_e: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 1}
-          x_bar: {type: number, exclusiveMinimum: 1}
-          U_des: {type: number, exclusiveMinimum: 0}
-          Q_theta: {type: number, minimum: 0}
+          a_e: {type: number}
+          x_bar: {type: number}
+          U_des: {type: number}
+          Q_theta: {type: number}
       tail_ratio: {type: number, minimum: 0, maximum: 3.5}
       settings:
         type: object
