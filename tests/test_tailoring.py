@@ -8,7 +8,8 @@ import pytest
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
 from aeroservo.models import DesignRange, design_ranges
 from aeroservo.sensitivity import check_design
-from aeroservo.tailoring import TailoringSettings, classify_speed, parse_settings, solve_design_lp, tailor, validate_settings
+from aeroservo.tailoring import (TailoringSettings, classify_speed, parse_settings, solve_design_lp, tailor,
+                                 validate_settings)
 
 START = {"a_e": -0.4, "U_des": 6.0}
 SPEEDS = list(range(2, 11))
@@ -287,7 +288,8 @@ def aircraft_settings(**changes):
     (Airfoil(), airfoil_settings(rho=0.0), "rho = 0.0: must be a finite number > 0"),
     (Airfoil(), airfoil_settings(R=float("nan")), "R = nan: must be a finite number > 0"),
     (Airfoil(), airfoil_settings(constraint_margin=-0.1), "constraint_margin = -0.1: must be a finite number >= 0"),
-    (Airfoil(), airfoil_settings(move_limits={"a_e": 0.02, "U_des": -1}), "move_limits.U_des = -1: must be a finite number > 0"),
+    (Airfoil(), airfoil_settings(move_limits={"a_e": 0.02, "U_des": -1}),
+     "move_limits.U_des = -1: must be a finite number > 0"),
     (Airfoil(), airfoil_settings(time_unit="hours"), "time_unit = 'hours': must be one of ('seconds', 'omega_h')"),
     (Airfoil(), airfoil_settings(objective_rule="lowest"),
      "objective_rule = 'lowest': must be one of ('interval', 'unstable', 'index')"),

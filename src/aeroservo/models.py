@@ -599,9 +599,11 @@ class Aircraft:
         _check(isinstance(self.airfoil, Airfoil), "airfoil", type(self.airfoil).__name__, "an Airfoil")
         for key in ("x_bar", "x_tail", "tail_ratio", "body_gyration", "body_mass_ratio"):
             _check_real(key, getattr(self, key))
-        _check(self.x_bar > 1, "x_bar", self.x_bar, "> 1 (wing leading edge aft of the pivot)")
         _check(self.tail_ratio >= 0, "tail_ratio", self.tail_ratio, ">= 0")
-        _check(self.x_tail - self.tail_ratio > self.x_bar + 1, "x_tail", self.x_tail,
+        wing_position = self.design_ranges()["x_bar"]  # the design range is the model's own check
+        _check(self.x_bar > wing_position.lower, "x_bar", self.x_bar,
+               f"> {wing_position.lower:g} (wing leading edge aft of the pivot)")
+        _check(self.x_bar < wing_position.upper, "x_tail", self.x_tail,
                f"> x_bar + 1 + tail_ratio = {self.x_bar + 1 + self.tail_ratio:g} (tail behind the wing)")
         _check(self.body_gyration > 0, "body_gyration", self.body_gyration, "> 0")
         _check(self.body_mass_ratio > 0, "body_mass_ratio", self.body_mass_ratio, "> 0")
@@ -618,7 +620,8 @@ class Aircraft:
     def design_ranges(self) -> dict:
         """Design parameters ``a_e``, ``x_bar`` [semichords], ``U_des`` [-] and ``Q_theta`` [-] with their ranges."""
         wing_position = DesignRange(1.0, self.x_tail - self.tail_ratio - 1.0, unit="semichords",
-                                    reason="wing aft of the pivot, ahead of the tail: x_tail - tail_ratio - 1")
+                                    reason="wing leading edge aft of the pivot, trailing edge ahead of "
+                                           "the tail: x_tail - tail_ratio - 1")
         return {"a_e": self.airfoil.design_ranges()["a_e"], "x_bar": wing_position,
                 "U_des": _U_DES_RANGE, "Q_theta": _Q_THETA_RANGE}
 

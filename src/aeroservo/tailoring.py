@@ -682,7 +682,8 @@ def _critical_eigen_constraints(ig, params, free, move, margin, u):
             continue
         if not np.all(np.isfinite(dsig[i])):
             raise _Defective(f"critical eigenvalue {ev[i]:.6g} at U = {_fmt(u)} is not differentiable ({ig.message})")
-        out.append((ev[i].real + margin, dsig[i], f"sigma[U={_fmt(u)}, lambda={ev[i]:.4g}] <= {_fmt(-margin) if margin else '0'}"))
+        label = f"sigma[U={_fmt(u)}, lambda={ev[i]:.4g}] <= {_fmt(-margin) if margin else '0'}"
+        out.append((ev[i].real + margin, dsig[i], label))
     return out
 
 
