@@ -688,7 +688,7 @@ def _critical_eigen_constraints(ig, params, free, move, margin, u):
 
 
 class _Defective(Exception):
-    pass
+    """A derivative the LP needs does not exist (a repeated or nearly defective eigenvalue)."""
 
 
 @dataclass(frozen=True)
