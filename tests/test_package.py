@@ -56,9 +56,8 @@ def test_every_module_of_the_package_is_a_listed_submodule():
     assert files == aeroservo._SUBMODULES
 
 
-# Private helpers tailoring.py still takes from sensitivity; the tailoring split
-# (branch tailorsplit) replaces them: then this set must become empty.
-KNOWN_PRIVATE_USES = {("tailoring.py", "sens._validate_design"), ("tailoring.py", "sens._model_kind")}
+# Private helpers one module takes from another (none: each is public where it is shared).
+KNOWN_PRIVATE_USES = set()
 
 
 def _private_uses(path):

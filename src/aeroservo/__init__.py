@@ -30,8 +30,8 @@ _EXPORTS = {
     "t_functions": "theodorsen",
     "theodorsen_function": "theodorsen",
 }
-_SUBMODULES = {"cases", "claims", "cli", "control", "cost_grid_kernel", "flutter", "lqr_status", "matrix_checks",
-               "models", "plots", "products", "riccati", "rulegraph", "schematic", "sensitivity", "stability",
+_SUBMODULES = {"cases", "claims", "cli", "control", "cost_grid_kernel", "evaluation", "flutter", "lqr_status", "matrix_checks",
+               "models", "plots", "products", "riccati", "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability",
                "sweeps", "tailoring", "theodorsen", "transmission_zeros", "verify"}
 
 __all__ = list(_EXPORTS)
