@@ -27,7 +27,7 @@ _EXPORTS = {
     "t_functions": "theodorsen",
     "theodorsen_function": "theodorsen",
 }
-_SUBMODULES = {"cases", "claims", "cli", "control", "flutter", "lqr", "models", "plots", "schematic",
+_SUBMODULES = {"cases", "claims", "cli", "contracts", "control", "flutter", "lqr", "models", "plots", "schematic",
                "sensitivity", "stability", "sweeps", "tailoring", "theodorsen", "verify"}
 
 __all__ = list(_EXPORTS)

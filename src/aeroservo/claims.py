@@ -52,6 +52,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from .contracts import check_data_file, find_speed_column, parse_crossings, unstable_step
+
 __all__ = [
     "VERDICTS",
     "CLAIM_TABLE_COLUMNS",
@@ -181,7 +183,8 @@ def _claim(claim_id: str, figure: str, *sources: str, initial_cycle_only: bool =
     def register(function):
         if claim_id in CLAIMS:
             raise ValueError(f"claim id {claim_id!r} registered twice")
-        CLAIMS[claim_id] = Claim(claim_id, figure, tuple(sources), function, initial_cycle_only)
+        CLAIMS[claim_id] = Claim(claim_id, figure, tuple(map(check_data_file, sources)), function,
+                                 initial_cycle_only)
         return function
 
     return register
@@ -283,24 +286,6 @@ def _nearest_value(values, target: float) -> float:
     return float(values[np.argmin(np.abs(values - target))])
 
 
-def _speed_column(frame: pd.DataFrame, prefix: str, U: float) -> str:
-    """``F_s(U=7) [-]``-style column for airspeed ``U`` (formatted as the tailoring run does)."""
-    for column in frame.columns:
-        m = re.fullmatch(re.escape(prefix) + r"\(U=([^)]+)\).*", str(column))
-        if m and math.isclose(float(m.group(1)), U, rel_tol=0, abs_tol=1e-9):
-            return column
-    raise KeyError(f"history has no {prefix}(U={U:g}) column")
-
-
-def _history_speeds(frame: pd.DataFrame) -> list[float]:
-    speeds = []
-    for column in frame.columns:
-        m = re.fullmatch(r"F_s\(U=([^)]+)\).*", str(column))
-        if m:
-            speeds.append(float(m.group(1)))
-    return sorted(speeds)
-
-
 def _history(data: Mapping, name: str) -> pd.DataFrame:
     frame = data[name]
     if frame.empty:
@@ -343,25 +328,13 @@ def _speed_steps(U: float, paper_U: float) -> float:
     return abs(U - paper_U) if math.isfinite(U) else math.inf
 
 
-def _parse_crossings(text) -> list[tuple[str, str, float]]:
-    """``"flutter onset 7.0400; divergence onset 8.1"`` -> [(kind, direction, U), ...]."""
-    if not isinstance(text, str) or not text.strip():
-        return []
-    out = []
-    for item in text.split(";"):
-        parts = item.split()
-        if len(parts) == 3:
-            out.append((parts[0], parts[1], float(parts[2])))
-    return out
-
-
 def _unstable_count(U: float, unstable_at_start: int, crossings: pd.DataFrame) -> int:
     """Eigenvalues with positive real part just below ``U`` from the crossing bookkeeping
     (a flutter crossing moves a complex pair, a divergence crossing one real eigenvalue)."""
     count = int(unstable_at_start)
     for row in crossings.to_dict("records"):
         if row["U [-]"] < U:
-            count += (1 if row["direction"] == "onset" else -1) * (2 if row["kind"] == "flutter" else 1)
+            count += unstable_step(row["kind"], row["direction"])
     return count
 
 
@@ -919,7 +892,7 @@ def fig07_stable_7_8_by_cycle_7(data, context) -> ClaimCheck:
 def fig07_9_unreachable(data, context) -> ClaimCheck:
     """Stability at 9 is never reached. Reproduced if F_s(U=9) >= 0 at every cycle."""
     h = _history(data, AIRFOIL_HISTORY)
-    F9 = h[_speed_column(h, "F_s", 9.0)].to_numpy(dtype=float)
+    F9 = h[find_speed_column(h.columns, "F_s", 9.0)].to_numpy(dtype=float)
     c = _first_cycle(h, F9 < 0)
     return ClaimCheck(f"min F_s(9) = {np.nanmin(F9):.3f}" + ("" if c is None else f"; negative from cycle {c}"),
                       "reproduced" if c is None else "not", "F_s(U=9) over all cycles")
@@ -963,7 +936,7 @@ def fig09_final_two_flutter_modes(data, context) -> ClaimCheck:
     row's closed-loop crossings: reproduced if its first instability is flutter and there are
     at least two flutter onsets; qualitatively if limited by flutter alone; not if divergence."""
     h = _history(data, AIRFOIL_HISTORY)
-    cross = _parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
+    cross = parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
     onsets = [c for c in cross if c[1] == "onset"]
     if not onsets:
         return ClaimCheck("no closed-loop instability in range", "not", "crossings of the last row")
@@ -986,7 +959,7 @@ def fig10_initial_objective(data, context) -> ClaimCheck:
     objective is 4 and F_s(5) > 0."""
     h = _history(data, AIRCRAFT_HISTORY)
     U0 = float(h["objective_U [-]"].iloc[0])
-    F5 = float(h[_speed_column(h, "F_s", 5.0)].iloc[0])
+    F5 = float(h[find_speed_column(h.columns, "F_s", 5.0)].iloc[0])
     verdict = "reproduced" if U0 == 4 and F5 > 0 else "qualitatively" if U0 <= 5 else "not"
     return ClaimCheck(f"first objective U = {_f(U0, 0)}; F_s(5) = {F5:.3f}", verdict, "cycle 0",
                       discrepancy(verdict, _speed_steps(U0, 4.0)))
@@ -1026,9 +999,7 @@ def fig11_q_theta_more_effective(data, context) -> ClaimCheck:
         return ClaimCheck("history shorter than 9 cycles", "not", "rows 7 and 9")
     grew, parts = 0, []
     for U in (4.0, 5.0):
-        col = next((c for c in h.columns if re.fullmatch(rf"dF_s\(U={U:g}\)/dQ_theta.*", str(c))), None)
-        if col is None:
-            raise KeyError(f"history has no dF_s(U={U:g})/dQ_theta column")
+        col = find_speed_column(h.columns, "dF_s", U, "Q_theta")
         before, after = abs(float(h.loc[7, col])), abs(float(h.loc[9, col]))
         grew += after > before
         parts.append(f"|dF_s({U:g})/dQ_theta| {before:.3g} -> {after:.3g}")
@@ -1109,7 +1080,7 @@ def fig13_final_flutter_7_04(data, context) -> ClaimCheck:
     """The final aircraft design flutters at U = 7.04. The last row's first flutter onset
     that is not followed by a recovery: reproduced within 0.1; qualitatively within 0.5."""
     h = _history(data, AIRCRAFT_HISTORY)
-    cross = _parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
+    cross = parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
     flutter = [c for c in cross if c[0] == "flutter"]
     lasting = [c[2] for i, c in enumerate(flutter) if c[1] == "onset"
                and not any(d[1] == "recovery" and d[2] > c[2] for d in flutter[i + 1:])]
@@ -1127,10 +1098,10 @@ def fig13_hump_near_5(data, context) -> ClaimCheck:
     row has a flutter onset-recovery pair with onset in [4.5, 5.5], or its sigma_max(U=5) is
     within 1 1/s of zero (a nearly critical mode); not otherwise."""
     h = _history(data, AIRCRAFT_HISTORY)
-    cross = _parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
+    cross = parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
     humps = [c[2] for i, c in enumerate(cross) if c[0] == "flutter" and c[1] == "onset" and 4.5 <= c[2] <= 5.5
              and any(d[0] == "flutter" and d[1] == "recovery" for d in cross[i + 1:])]
-    sigma5 = float(h[_speed_column(h, "sigma_max", 5.0)].iloc[-1])
+    sigma5 = float(h[find_speed_column(h.columns, "sigma_max", 5.0)].iloc[-1])
     value = (f"hump onset at {humps[0]:.2f}; " if humps else "no hump crossing in [4.5, 5.5]; ") + \
         f"sigma_max(5) = {sigma5:.3f} 1/s"
     return ClaimCheck(value, "reproduced" if humps or -1.0 <= sigma5 <= 0 else "not", "last row")
@@ -1142,7 +1113,7 @@ def fig13_initial_divergence_4_5(data, context) -> ClaimCheck:
     From cycle 0's closed-loop crossings: reproduced if the first onset below 5 is a
     divergence; not if it is flutter."""
     h = _history(data, AIRCRAFT_HISTORY)
-    cross = _parse_crossings(h["crossings"].iloc[0]) if "crossings" in h else []
+    cross = parse_crossings(h["crossings"].iloc[0]) if "crossings" in h else []
     onsets = sorted((c for c in cross if c[1] == "onset" and c[2] <= 5.0), key=lambda c: c[2])
     if not onsets:
         return ClaimCheck("no closed-loop onset below 5 at cycle 0", "not", "crossings of cycle 0")

@@ -9,6 +9,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from .contracts import speed_columns
+
 __all__ = ["boundaries_plot", "envelope_plot", "cost_contour_plot", "pole_zero_plot", "root_locus_plot",
            "tailoring_history_plot", "sensitivity_history_plot", "assumption_sweep_plot"]
 
@@ -278,15 +280,6 @@ def root_locus_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale
     return fig
 
 
-def _speed_columns(history: pd.DataFrame, prefix: str, suffix: str):
-    """Columns like ``F_s(U=7) [-]`` as {speed: column}, sorted by speed."""
-    out = {}
-    for col in history.columns:
-        if col.startswith(prefix + "(U=") and col.endswith(suffix):
-            out[float(col[len(prefix) + 3:col.index(")")])] = col
-    return dict(sorted(out.items()))
-
-
 _PARAMETER_LABELS = {"a_e": r"$a_e$", "U_des": r"$\bar U_{des}$", "x_bar": r"$\bar x$", "Q_theta": r"$Q_\theta$"}
 
 
@@ -311,7 +304,7 @@ def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | No
     axes[0].set_title("(a) design parameters")
     axes[-1].set_xlabel("design cycle")
     ax = right.subplots()
-    speeds = _speed_columns(history, "F_s", "[-]")
+    speeds = speed_columns(history.columns, "F_s")
     objective = history["objective_U [-]"].to_numpy()
     for i, (U, col) in enumerate(speeds.items()):
         ax.plot(history["cycle"], history[col], "o-", ms=3, lw=1.1, color=f"C{i % 10}", label=rf"$F_{{s{U:g}}}$")
@@ -333,7 +326,7 @@ def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: st
     """Optimal sensitivities ``dF_s(U)/d<parameter>`` against design cycle (Fig. 11)."""
     fig = Figure(figsize=(6.4, 4.4), layout="constrained")
     ax = fig.subplots()
-    columns = _speed_columns(history, "dF_s", f")/d{parameter}")
+    columns = speed_columns(history.columns, "dF_s", parameter)
     for i, (U, col) in enumerate(columns.items()):
         ax.plot(history["cycle"], history[col], "o-", ms=3, lw=1.1, color=f"C{i % 10}",
                 label=rf"$\partial F_{{s{U:g}}}/\partial {_PARAMETER_LABELS.get(parameter, parameter).strip('$')}$")

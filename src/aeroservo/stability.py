@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 from scipy import linalg, optimize
 
+from .contracts import unstable_step
 from .models import check_model
 
 __all__ = [
@@ -268,8 +269,8 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     # Independent cross-check: unstable counts on a sweep must follow from the crossings.
     U_sweep = _cross_check_speeds(U_max, sweep_points)
     counts = _count_unstable(A0, A1, A2, U_sweep)
-    start = int(counts[0]) - sum(_step(c) for c in crossings if c.U < U_sweep[0])
-    expected = start + np.array([sum(_step(c) for c in crossings if c.U < U) for U in U_sweep])
+    start = int(counts[0]) - sum(unstable_step(c.kind, c.direction) for c in crossings if c.U < U_sweep[0])
+    expected = start + np.array([sum(unstable_step(c.kind, c.direction) for c in crossings if c.U < U) for U in U_sweep])
     bad = np.flatnonzero(counts != expected)
     # right next to a crossing the real part is still below the count's tolerance; skip those points
     bad = [i for i in bad if not any(abs(U_sweep[i] - c.U) < 1e-4 * max(1.0, c.U) for c in crossings)]
@@ -278,11 +279,6 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
         f"unstable-eigenvalue count disagrees with the crossings at U = {U_sweep[bad[0]]:.6g} "
         f"(counted {counts[bad[0]]}, expected {expected[bad[0]]})")
     return StabilityBoundaries(tuple(crossings), U_max, max(start, 0), consistent, message)
-
-
-def _step(c: Crossing) -> int:
-    n = 1 if c.kind == "divergence" else 2
-    return n if c.direction == "onset" else -n
 
 
 def stability_index(eigenvalues, rho: float = 1.0) -> float:

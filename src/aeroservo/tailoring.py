@@ -89,6 +89,7 @@ import pandas as pd
 from scipy.optimize import linprog
 
 from . import sensitivity as sens
+from .contracts import format_crossings, speed_column
 from .control import WEIGHTINGS
 from .stability import stability_boundaries
 
@@ -670,21 +671,21 @@ def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
         else:
             states = {u: "lqr_failed" for u in speeds}
         for u, r in zip(speeds, results):
-            row[f"F_s(U={_fmt(u)}) [-]"] = r.F
+            row[speed_column("F_s", u)] = r.F
         for u, r in zip(speeds, results):
-            row[f"sigma_max(U={_fmt(u)}) [1/s]"] = r.sigma_max * to_seconds
+            row[speed_column("sigma_max", u)] = r.sigma_max * to_seconds
         for u in speeds:
-            row[f"state(U={_fmt(u)})"] = states[u]
+            row[speed_column("state", u)] = states[u]
         for u, r in zip(speeds, results):
             for p in params:
-                row[f"dF_s(U={_fmt(u)})/d{p}"] = r.gradient[p]
+                row[speed_column("dF_s", u, p)] = r.gradient[p]
         row.update({"objective_U [-]": np.nan, "lp_status": "not_solved", "active_constraints": "",
                     "predicted_dF_k [-]": np.nan, "achieved_dF_k [-]": np.nan, "free_parameters": "",
                     "constrained": "", "step_applied": False, **{f"d{p}": 0.0 for p in params},
                     "lqr_status": law.lqr_status,
                     "stable_up_to [-]": (_stable_up_to(sb, results[0].sigma_max, speeds[0])
                                          if sb is not None else np.nan),
-                    "crossings": "; ".join(f"{c.kind} {c.direction} {c.U:.4f}" for c in sb.crossings)
+                    "crossings": format_crossings(sb.crossings)
                     if sb is not None else "", "note": ""})
         if sb is not None and not sb.consistent:
             row["note"] = f"stability boundaries inconsistent: {sb.message}"

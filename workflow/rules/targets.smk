@@ -5,32 +5,11 @@ CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 
 # Every CSV the DAG writes under <root>/data/, named after the figure that plots it; the paper's
 # tree also holds the weighting study and the assumption sweep. A study writes those of its
-# figures (study_data). A new data file goes here, and is then accepted deliberately (README,
-# "Verify a rebuild").
-DATA_FILES = [
-    f"{name}.csv"
-    for name in [
-        "fig01_geometry",
-        "fig02_crossings",
-        "fig02_boundaries",
-        "fig03_cost",
-        "fig03_open_loop_boundaries",
-        "fig04_poles_zeros",
-        "fig05_cost",
-        "fig05_open_loop_boundaries",
-        "fig06_open_loop_crossings",
-        "fig06_open_loop_boundaries",
-        "fig06_exact_flutter",
-        "fig07_airfoil_history",
-        "fig08_poles_zeros",
-        "fig09_root_locus",
-        "fig10_aircraft_history",
-        "fig12_poles_zeros",
-        "fig13_root_locus",
-        "lqr_weighting_study",
-        "assumption_sweep",
-    ]
-] + [f"fig06_closed_loop_udes{{udes}}_{table}.csv" for table in ["crossings", "boundaries"]]
+# figures (study_data). A new data file goes into aeroservo.contracts.DATA_TABLES, and is then
+# accepted deliberately (README, "Verify a rebuild").
+# The claims registry checks its sources against the same list.
+from aeroservo.contracts import DATA_FILES  # noqa: E402
+
 # Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
 # tailoring history (Fig. 7's table).
 DATA_READ_FROM = {"fig08": ["fig07"]}
