@@ -10,7 +10,7 @@ import pytest
 from matplotlib.figure import Figure
 
 from aeroservo import Aircraft
-from aeroservo.schematic import aircraft_schematic_plot
+from aeroservo.schematic import aircraft_schematic_plot, schematic_geometry
 
 LABELS = [r"$\theta$", r"$h$", r"$\alpha_e$", r"$\beta$", r"$\bar{x}$", r"$\bar{x}_t$", r"$b_t$"]
 
@@ -112,3 +112,22 @@ def test_deterministic_and_no_pyplot_state():
 def test_rejects_non_aircraft():
     with pytest.raises(TypeError):
         aircraft_schematic_plot("not an aircraft")
+
+
+def test_geometry_table_is_what_is_drawn():
+    aircraft = Aircraft(x_bar=5.0, x_tail=10.0, tail_ratio=1.5)
+    table = schematic_geometry(aircraft).set_index("item")["x_from_pivot [semichords]"]
+    af = aircraft.airfoil
+    assert table["shear_centre"] == pytest.approx(5.0 + af.a_e)
+    assert table["centre_of_gravity"] == pytest.approx(5.0 + af.x_cg)
+    assert table["tail_semichord"] == 1.5 and table["tail_mid_chord"] == 10.0
+    fig = aircraft_schematic_plot(aircraft)
+    chord = _xy(_artist(fig, "wing_chord"))
+    assert chord[0, 0] == pytest.approx(table["wing_leading_edge"])
+    assert chord[-1, 0] == pytest.approx(table["wing_trailing_edge"])
+    assert _artist(fig, "shear_centre").center[0] == pytest.approx(table["shear_centre"])
+
+
+def test_geometry_rejects_a_non_aircraft():
+    with pytest.raises(TypeError, match="Aircraft"):
+        schematic_geometry("aircraft")

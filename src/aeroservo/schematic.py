@@ -16,12 +16,13 @@ Artists that tests or callers may want to find carry a ``gid``: ``"wing"``, ``"f
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle, Wedge
 
 from .models import Aircraft
 
-__all__ = ["aircraft_schematic_plot"]
+__all__ = ["aircraft_schematic_plot", "schematic_geometry"]
 
 # Schematic (not to scale) vertical layout and symbol sizes [wing semichords].
 _Y_WING = 1.85  # wing chord line above the fuselage axis
@@ -148,6 +149,37 @@ def _fit_limits(ax, xlim, ylim):
     ax.set_ylim(y0, y1)
 
 
+def _stations(aircraft: Aircraft) -> dict[str, float]:
+    """Positions along the body axis [semichords aft of the pivot] and the two lengths drawn."""
+    if not isinstance(aircraft, Aircraft):
+        raise TypeError(f"aircraft must be an Aircraft, got {type(aircraft).__name__}")
+    af, xb = aircraft.airfoil, float(aircraft.x_bar)
+    return {"pivot": 0.0, "wing_leading_edge": xb - 1.0, "wing_mid_chord": xb,
+            "shear_centre": xb + float(af.a_e), "centre_of_gravity": xb + float(af.x_cg),
+            "flap_hinge": xb + float(af.c), "wing_trailing_edge": xb + 1.0,
+            "tail_mid_chord": float(aircraft.x_tail), "tail_semichord": float(aircraft.tail_ratio),
+            "body_gyration": float(aircraft.body_gyration)}
+
+
+def schematic_geometry(aircraft: Aircraft) -> pd.DataFrame:
+    """The geometry :func:`aircraft_schematic_plot` draws, as a table (Fig. 1's data file).
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        The model drawn.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``item`` and ``x_from_pivot [semichords]``: pivot, wing leading edge, mid-chord,
+        shear centre, centre of gravity, flap hinge and trailing edge, tail mid-chord (positions
+        aft of the pivot), then the tail semichord ``b_t/b`` and the body radius of gyration
+        (lengths) [wing semichords].
+    """
+    return pd.DataFrame(list(_stations(aircraft).items()), columns=["item", "x_from_pivot [semichords]"])
+
+
 def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     """Draw Fig. 1 (the 4-DOF aeroservoelastic model) from ``aircraft``'s geometry.
 
@@ -166,8 +198,7 @@ def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     matplotlib.figure.Figure
         The figure holding the drawing (``ax.figure`` when ``ax`` is given).
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft, got {type(aircraft).__name__}")
+    at = _stations(aircraft)
     if ax is None:
         fig = Figure(figsize=(10.0, 3.5))
         ax = fig.add_axes((0.005, 0.01, 0.99, 0.98))
@@ -175,12 +206,10 @@ def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
         fig = ax.figure
 
     af = aircraft.airfoil
-    xb, xt = float(aircraft.x_bar), float(aircraft.x_tail)
-    has_tail = aircraft.tail_ratio > 0
-    bt = float(aircraft.tail_ratio) if has_tail else _GHOST_TAIL_RATIO
-    x_sc = xb + float(af.a_e)
-    x_cg = x_sc + float(af.x_alpha_e)
-    x_hinge = xb + float(af.c)
+    xb, xt = at["wing_mid_chord"], at["tail_mid_chord"]
+    has_tail = at["tail_semichord"] > 0
+    bt = at["tail_semichord"] if has_tail else _GHOST_TAIL_RATIO
+    x_sc, x_cg, x_hinge = at["shear_centre"], at["centre_of_gravity"], at["flap_hinge"]
     yw, yt = _Y_WING, _Y_TAIL
 
     # ---- fuselage (slender rigid beam) and pivot --------------------------------------------

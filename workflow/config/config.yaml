@@ -22,6 +22,11 @@ aircraft:
   x_tail: 10.0
   body_gyration: 10.0
 
+# Fig. 1, the model schematic: the paper's drawing shows a tail, drawn (and tabulated in
+# fig01_geometry.csv) at this semichord ratio b_t/b [-]; every analysed case sets its own.
+schematic:
+  tail_ratio: 1.0
+
 # Every choice the paper does not state, in one place. `value` is what the pipeline uses; `field`
 # says where it goes (airfoil.* and aircraft.* are model fields); the rest documents it.
 assumptions:

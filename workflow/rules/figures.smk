@@ -11,6 +11,7 @@ rule fig01:
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
+        tail_ratio=cfg("schematic", "tail_ratio"),
     conda:
         ENV
     benchmark:

@@ -113,6 +113,12 @@ properties:
       x_bar: {type: number, exclusiveMinimum: 1}
       x_tail: {type: number, exclusiveMinimum: 0}
       body_gyration: {type: number, exclusiveMinimum: 0}
+  schematic:
+    type: object
+    additionalProperties: false
+    required: [tail_ratio]
+    properties:
+      tail_ratio: {type: number, minimum: 0, maximum: 3.5}
   assumptions:
     type: object
     additionalProperties: false
@@ -302,5 +308,5 @@ properties:
         properties:
           U: {$ref: "#/definitions/speed_grid"}
           outputs: {$ref: "#/definitions/outputs"}
-required: [airfoil, aircraft, assumptions, stability, open_loop, control, cost_grid, closed_loop, pole_zero,
+required: [airfoil, aircraft, schematic, assumptions, stability, open_loop, control, cost_grid, closed_loop, pole_zero,
            weighting_study, tailoring]
