@@ -1,10 +1,15 @@
 """Tests for the data contracts (aeroservo.contracts): each builder read back by its parser."""
-import pytest
+from pathlib import Path
 
-from aeroservo import claims
+import pytest
+import yaml
+
+from aeroservo import claims, products
 from aeroservo.contracts import (DATA_FILES, check_data_file, find_speed_column, format_crossings,
                                  parse_crossings, speed_column, speed_columns, unstable_step)
 from aeroservo.stability import Crossing
+
+CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
 
 HISTORY_COLUMNS = ["cycle", "a_e", "F_s(U=4) [-]", "F_s(U=10) [-]", "F_s(U=4.5) [-]", "sigma_max(U=4) [1/s]",
                    "state(U=4)", "dF_s(U=4)/da_e", "dF_s(U=4)/dU_des", "dF_s(U=10)/da_e", "objective_U [-]"]
@@ -75,3 +80,15 @@ def test_check_data_file():
 def test_every_claim_reads_a_declared_data_file():
     for name in claims.source_files():
         check_data_file(name)
+
+
+def test_the_in_process_tables_are_declared_data_files():
+    for name in products.tables_at(CONFIG, "full"):
+        check_data_file(name)
+
+
+def test_a_claim_on_an_undeclared_file_is_refused():
+    before = dict(claims.CLAIMS)
+    with pytest.raises(ValueError, match="fig02_crossing.csv"):
+        claims._claim("test_typo", "fig02", "fig02_crossing.csv")(lambda data, context: None)
+    assert claims.CLAIMS == before

@@ -39,8 +39,9 @@ Tailoring histories (``fig07_airfoil_history.csv``, ``fig10_aircraft_history.csv
 with the columns of :func:`aeroservo.tailoring.tailor`: ``cycle``, one column per design
 parameter (``a_e``, ``U_des``, ``x_bar``, ``Q_theta``, with or without a unit suffix such as
 ``" [-]"``), ``objective_U [-]``, ``F_s(U=<u>) [-]``, ``sigma_max(U=<u>) [1/s]``,
-``dF_s(U=<u>)/d<name>`` and ``crossings`` (``"flutter onset 7.0400; ..."``). Row ``cycle = c``
-holds the design after ``c`` cycles.
+``dF_s(U=<u>)/d<name>`` and ``crossings`` (``"flutter onset 7.0400; ..."``), found and read with
+:mod:`aeroservo.contracts`. Row ``cycle = c`` holds the design after ``c`` cycles. Every source a
+claim names must be one of :data:`aeroservo.contracts.DATA_FILES`.
 """
 from __future__ import annotations
 

@@ -269,8 +269,9 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     # Independent cross-check: unstable counts on a sweep must follow from the crossings.
     U_sweep = _cross_check_speeds(U_max, sweep_points)
     counts = _count_unstable(A0, A1, A2, U_sweep)
-    start = int(counts[0]) - sum(unstable_step(c.kind, c.direction) for c in crossings if c.U < U_sweep[0])
-    expected = start + np.array([sum(unstable_step(c.kind, c.direction) for c in crossings if c.U < U) for U in U_sweep])
+    steps = [(c.U, unstable_step(c.kind, c.direction)) for c in crossings]
+    start = int(counts[0]) - sum(n for U_c, n in steps if U_c < U_sweep[0])
+    expected = start + np.array([sum(n for U_c, n in steps if U_c < U) for U in U_sweep])
     bad = np.flatnonzero(counts != expected)
     # right next to a crossing the real part is still below the count's tolerance; skip those points
     bad = [i for i in bad if not any(abs(U_sweep[i] - c.U) < 1e-4 * max(1.0, c.U) for c in crossings)]
