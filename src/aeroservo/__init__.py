@@ -30,9 +30,10 @@ _EXPORTS = {
     "t_functions": "theodorsen",
     "theodorsen_function": "theodorsen",
 }
-_SUBMODULES = {"cases", "claims", "cli", "control", "cost_grid_kernel", "evaluation", "flutter", "lqr_status", "matrix_checks",
-               "models", "plots", "products", "riccati", "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability",
-               "sweeps", "tailoring", "theodorsen", "transmission_zeros", "verify"}
+_SUBMODULES = {"cases", "claims", "cli", "contracts", "control", "cost_grid_kernel", "evaluation", "flutter",
+               "lqr_status", "matrix_checks", "models", "plots", "products", "riccati", "rulegraph", "schematic",
+               "search", "search_plots", "sensitivity", "stability", "sweeps", "tailoring", "theodorsen",
+               "transmission_zeros", "verify"}
 
 __all__ = list(_EXPORTS)
 

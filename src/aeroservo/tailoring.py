@@ -89,6 +89,7 @@ import pandas as pd
 from scipy.optimize import linprog
 
 from . import sensitivity as sens
+from .contracts import format_crossings, speed_column
 from .control import WEIGHTINGS, design_weights
 from .models import design_ranges
 from .stability import stability_boundaries
@@ -717,17 +718,17 @@ def _history_row(cycle, design, ev: _Evaluation, st: TailoringSettings, to_secon
     params, speeds, sb = st.parameters, st.speeds, ev.boundaries
     row: dict = {"cycle": cycle, **{p: design[p] for p in params}}
     row.update({k: v for k, v in design.items() if k not in params})
-    row.update({f"F_s(U={_fmt(u)}) [-]": r.F for u, r in zip(speeds, ev.results)})
-    row.update({f"sigma_max(U={_fmt(u)}) [1/s]": r.sigma_max * to_seconds for u, r in zip(speeds, ev.results)})
-    row.update({f"state(U={_fmt(u)})": ev.states[u] for u in speeds})
-    row.update({f"dF_s(U={_fmt(u)})/d{p}": r.gradient[p] for u, r in zip(speeds, ev.results) for p in params})
+    row.update({speed_column("F_s", u): r.F for u, r in zip(speeds, ev.results)})
+    row.update({speed_column("sigma_max", u): r.sigma_max * to_seconds for u, r in zip(speeds, ev.results)})
+    row.update({speed_column("state", u): ev.states[u] for u in speeds})
+    row.update({speed_column("dF_s", u, p): r.gradient[p] for u, r in zip(speeds, ev.results) for p in params})
     row.update({"objective_U [-]": np.nan, "lp_status": "not_solved", "active_constraints": "",
                 "predicted_dF_k [-]": np.nan, "achieved_dF_k [-]": np.nan, "free_parameters": "",
                 "constrained": "", "step_applied": False, **{f"d{p}": 0.0 for p in params},
                 "lqr_status": ev.law.lqr_status,
                 "stable_up_to [-]": (_stable_up_to(sb, ev.results[0].sigma_max, speeds[0])
                                      if sb is not None else np.nan),
-                "crossings": "; ".join(f"{c.kind} {c.direction} {c.U:.4f}" for c in sb.crossings)
+                "crossings": format_crossings(sb.crossings)
                 if sb is not None else "", "note": ""})
     if sb is not None and not sb.consistent:
         row["note"] = f"stability boundaries inconsistent: {sb.message}"

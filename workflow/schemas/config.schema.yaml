@@ -114,6 +114,12 @@ properties:
       x_bar: {type: number, exclusiveMinimum: 1}
       x_tail: {type: number, exclusiveMinimum: 0}
       body_gyration: {type: number, exclusiveMinimum: 0}
+  schematic:
+    type: object
+    additionalProperties: false
+    required: [tail_ratio]
+    properties:
+      tail_ratio: {type: number, minimum: 0, maximum: 3.5}
   assumptions:
     type: object
     additionalProperties: false
@@ -364,5 +370,5 @@ properties:
             choices: {type: array}
             aliases: {type: object, additionalProperties: {type: number}}
             source: {type: string, minLength: 1}
-required: [airfoil, aircraft, assumptions, stability, open_loop, control, cost_grid, closed_loop, pole_zero,
+required: [airfoil, aircraft, schematic, assumptions, stability, open_loop, control, cost_grid, closed_loop, pole_zero,
            weighting_study, tailoring]
