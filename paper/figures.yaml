@@ -7,7 +7,8 @@
 #   caption    what the project's figure shows, in the project's words
 #   paper      what the paper says about its figure (paraphrased, not quoted)
 #   claims     ids in paper/claims.csv about this figure
-#   rules      the Snakemake rules that make the data and the figure
+#   rules      the Snakemake rules that make the data and the figure (figures_paper draws every
+#              figure of the paper but Fig. 1)
 #   src        the src functions that compute and draw it
 #   data       the data files behind it
 #   not_built  why the figure is missing, shown only if its PNG is not among the built ones
@@ -41,7 +42,7 @@ figures:
       A larger tail removes the low-frequency body-freedom flutter, and the boundaries tend to
       those of the wing section alone.
     claims: [fig02_bff_suppressed, fig02_isolated_airfoil_limit, fig02_aft_lowers_divergence]
-    rules: [aircraft_open_loop_boundaries, fig02]
+    rules: [aircraft_open_loop_boundaries, figures_paper]
     src: [aeroservo.stability.boundaries_table, aeroservo.stability.stability_boundaries, aeroservo.plots.boundaries_plot]
     data: [results/data/fig02_boundaries.csv, results/data/fig02_crossings.csv]
     not_built: the open-loop boundary rules did not run
@@ -57,7 +58,7 @@ figures:
       and along a band from a_e = −0.45 to 0 at U_des 7 to 8, where unstable modes are close to
       uncontrollable.
     claims: [fig03_peak_elastic, fig03_ridge_7_8]
-    rules: [cost_grid_chunk, cost_grid, fig03]
+    rules: [cost_grid_chunk, cost_grid, figures_paper]
     src: [aeroservo.control.cost_grid, aeroservo.lqr.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
     data: [results/data/fig03_cost.csv, results/data/fig03_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
@@ -72,7 +73,7 @@ figures:
       The zeros of all three channels crowd round the elastic flutter pole near U = 6, one of the
       cost peaks of Fig. 3; the h̃ and α_e zeros also come close to the body-freedom flutter pole.
     claims: [fig04_zeros_cluster_flutter, fig04_zeros_near_body_freedom]
-    rules: [aircraft_pole_zero, fig04]
+    rules: [aircraft_pole_zero, figures_paper]
     src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
     data: [results/data/fig04_poles_zeros.csv]
     not_built: the pole-zero rules did not run
@@ -88,7 +89,7 @@ figures:
       second high-cost region changes character (zeros near divergence poles, shown only in the
       authors' report). J is low near a_e = 0 and everywhere at U_des = 5.5.
     claims: [fig05_peak_elastic, fig05_second_region_divergence, fig05_low_cost_near_midchord, fig05_udes55_low]
-    rules: [cost_grid_chunk, cost_grid, fig05]
+    rules: [cost_grid_chunk, cost_grid, figures_paper]
     src: [aeroservo.control.cost_grid, aeroservo.lqr.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
     data: [results/data/fig05_cost.csv, results/data/fig05_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
@@ -108,7 +109,7 @@ figures:
       sufficient measure for integrated design.
     claims: [fig06_envelope_extended, fig06_cl_divergence_below_ol, fig06_stable_at_design_speed,
              fig06_other_design_speeds, fig06_forward_little_benefit]
-    rules: [airfoil_open_loop_boundaries, airfoil_closed_loop_boundaries, airfoil_exact_flutter, fig06, fig06_paper]
+    rules: [airfoil_open_loop_boundaries, airfoil_closed_loop_boundaries, airfoil_exact_flutter, figures_paper]
     src: [aeroservo.control.closed_loop_boundaries, aeroservo.control.lqr_design, aeroservo.stability.boundaries_table,
           aeroservo.flutter.exact_flutter_table, aeroservo.plots.envelope_plot]
     data: [results/data/fig06_open_loop_boundaries.csv, results/data/fig06_closed_loop_udes6.0_boundaries.csv,
@@ -128,7 +129,7 @@ figures:
       never reached, and after 11 cycles a_e = −0.189 with U_des about where it started.
     claims: [fig07_initial_objective, fig07_first_step, fig07_second_flutter_mode, fig07_stable_7_8_by_cycle_7,
              fig07_9_unreachable, fig07_stopped_cycle_11, fig07_final_a_e, fig07_final_udes]
-    rules: [airfoil_tailoring, fig07]
+    rules: [airfoil_tailoring, figures_paper]
     src: [aeroservo.tailoring.tailor, aeroservo.sensitivity.index_and_gradient, aeroservo.plots.tailoring_history_plot]
     data: [results/data/fig07_airfoil_history.csv]
     not_built: the tailoring rules did not run
@@ -144,7 +145,7 @@ figures:
       The structural change removes the flutter problem: in panel b the troublesome mode is
       stable and the α_e zero has moved far into the left half-plane, away from the pole.
     claims: [fig08_mode_stabilised, fig08_alpha_zero_moves_left]
-    rules: [airfoil_pole_zero, fig08]
+    rules: [airfoil_pole_zero, figures_paper]
     src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
     data: [results/data/fig08_poles_zeros.csv]
     not_built: the pole-zero rules did not run
@@ -158,7 +159,7 @@ figures:
     paper: >
       The final design balances two different flutter modes.
     claims: [fig09_final_two_flutter_modes]
-    rules: [airfoil_root_locus, fig09]
+    rules: [airfoil_root_locus, figures_paper]
     src: [aeroservo.control.closed_loop_root_locus, aeroservo.control.design_law, aeroservo.plots.root_locus_plot]
     data: [results/data/fig09_root_locus.csv]
     not_built: the tailoring rules did not run
@@ -174,7 +175,7 @@ figures:
       Starting unstable at 4 and 5, the design reaches stability up to 6 at cycle 12 and up to 7
       by cycle 16; no further progress is made and the run stops at cycle 19.
     claims: [fig10_initial_objective, fig10_stable_6_by_cycle_12, fig10_stable_7_by_cycle_16, fig10_stopped_cycle_19]
-    rules: [aircraft_tailoring, fig10]
+    rules: [aircraft_tailoring, figures_paper]
     src: [aeroservo.tailoring.tailor, aeroservo.sensitivity.index_and_gradient, aeroservo.plots.tailoring_history_plot]
     data: [results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run
@@ -189,7 +190,7 @@ figures:
       The structural changes of cycles 8 and 9 enlarge |∂F_s4/∂Q_θ| and |∂F_s5/∂Q_θ|, so the
       pitch weighting becomes a more effective stabiliser at 4 and 5.
     claims: [fig11_q_theta_more_effective]
-    rules: [aircraft_tailoring, fig11]
+    rules: [aircraft_tailoring, figures_paper]
     src: [aeroservo.sensitivity.index_and_gradient, aeroservo.plots.sensitivity_history_plot]
     data: [results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run
@@ -205,7 +206,7 @@ figures:
       open-loop flutter speed is even lower, but the zeros have moved away from the flutter poles:
       better controllability.
     claims: [fig12_modified_structure, fig12_open_loop_flutter_lowered, fig12_zeros_separated]
-    rules: [aircraft_modified_pole_zero, fig12]
+    rules: [aircraft_modified_pole_zero, figures_paper]
     src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
     data: [results/data/fig12_poles_zeros.csv]
     not_built: the tailoring rules did not run
@@ -220,7 +221,7 @@ figures:
       near uncontrollability; the final design balances flutter at U = 7.04 against a "hump"
       flutter mode near U = 5.
     claims: [fig13_initial_divergence_4_5, fig13_final_flutter_7_04, fig13_hump_near_5]
-    rules: [aircraft_root_locus, fig13]
+    rules: [aircraft_root_locus, figures_paper]
     src: [aeroservo.control.closed_loop_root_locus, aeroservo.control.design_law, aeroservo.plots.root_locus_plot]
     data: [results/data/fig13_root_locus.csv, results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run

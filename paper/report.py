@@ -179,7 +179,7 @@ display(HTML(table(weighting)))
 # ## How far each unstated assumption moves the key results
 #
 # Every alternative of every assumption with alternatives, rebuilt one at a time with all else
-# at the paper's values (rule `assumption_variants`, `results/data/assumption_sweep.csv`). Each
+# at the paper's values (rules `assumption_variants_<k>of<n>`, `results/data/assumption_sweep.csv`). Each
 # cell is the change of a key result from this build's baseline; "appears" / "vanishes" marks a
 # result (an instability, a crossing) that exists under only one of the two. A row of blanks is a
 # conclusion no reconstructed choice moves. Closed-loop "stable U" values are the first instability

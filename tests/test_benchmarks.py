@@ -24,3 +24,18 @@ def test_every_rule_writes_a_benchmark_named_after_it(smk):
         assert found, f"{smk}: rule {name} has no benchmark:"
         path = found.group(1)
         assert re.fullmatch(rf"(\{{root\}}|results)/benchmarks/{name}(_.+)?\.tsv", path), (smk, name, path)
+
+
+def test_each_study_figure_job_writes_a_benchmark_named_after_it():
+    # figures.smk defines one rule per study in a loop (`figures_<study>`), not by `rule <name>:`
+    text = (RULES / "figures.smk").read_text()
+    assert re.search(r"\n        name:\n            f\"figures_\{_study\['name'\]\}\"\n", text)
+    assert "\n        benchmark:\n            f\"{_root}/benchmarks/figures_{_study['name']}.tsv\"\n" in text
+
+
+def test_each_assumption_variants_job_writes_a_benchmark_named_after_it():
+    # assumptions.smk defines its variant jobs in a loop (`assumption_variants_<k>of<n>`)
+    text = (RULES / "assumptions.smk").read_text()
+    name = 'f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}'
+    assert f"\n        name:\n            {name}\"\n" in text
+    assert f"\n        benchmark:\n            {name[:2]}results/benchmarks/{name[2:]}.tsv\"\n" in text

@@ -1,5 +1,6 @@
 """The pipeline as users drive it: config validation at start-up, lint, and exact reruns."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -54,6 +55,17 @@ def test_invalid_config_rejected_at_start_up_naming_the_key(tmp_path, edit, need
     assert written == [], "a rejected config must leave no output behind"
 
 
+def test_every_figure_but_fig01_has_one_drawing_function_in_the_figure_script():
+    # FIGURES_DRAWN (figures.smk) names, per figure, the function of workflow/scripts/figures.py
+    # that draws it in the study's figure job; workflow/README.md lists them
+    drawn = dict(re.findall(r'^    "(fig[^"]+)": \(\n        "(\w+)",', (ROOT / "workflow/rules/figures.smk").read_text(), re.M))
+    assert set(drawn) == {f"fig{n:02d}" for n in range(2, 14) if n != 6} | {"fig06_udes{udes}"}
+    script = (ROOT / "workflow/scripts/figures.py").read_text()
+    assert set(re.findall(r"^def (\w+)\(data, p\):", script, re.M)) == set(drawn.values())
+    readme = (ROOT / "workflow/README.md").read_text()
+    assert all(f"| `{draw}` |" in readme for draw in drawn.values())
+
+
 def test_lint_is_clean():
     result = _run(ROOT, "--lint")
     assert result.returncode == 0, result.stdout + result.stderr
@@ -62,7 +74,7 @@ def test_lint_is_clean():
 def test_plain_snakemake_uses_the_default_profile_and_plans_every_figure():
     result = _run(ROOT, "-n", "--forceall")
     assert result.returncode == 0, result.stderr
-    for rule in ("fig01", "fig02", "fig06", "aircraft_open_loop_boundaries", "airfoil_open_loop_boundaries"):
+    for rule in ("fig01", "figures_paper", "aircraft_open_loop_boundaries", "airfoil_open_loop_boundaries"):
         assert rule in result.stdout
 
 
@@ -81,12 +93,14 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
     project = built_project
     assert _planned_jobs(project) == set()
     # the report embeds every figure and shows the claims and the verification of the data
-    figure_rules = {f"fig{n:02d}" for n in range(2, 14)} | {"fig06_paper", "assumption_sweep_figure", "report"}
+    # one figure job per study draws all its figures but Fig. 1
+    study_figures = {"figures_paper", "figures_heavy_wing", "figures_seconds_weighting"}
+    figure_rules = study_figures | {"assumption_sweep_figure", "report"}
     tailoring_products = {"airfoil_tailoring", "aircraft_tailoring", "airfoil_root_locus", "aircraft_root_locus",
                           "aircraft_modified_pole_zero", "airfoil_pole_zero",
-                          "fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "fig13",
+                          "figures_paper", "figures_seconds_weighting",
                           # the sweeps module imports tailoring: the assumption variants and the weighting study
-                          "assumption_variants", "assumption_sweep", "assumption_sweep_figure", "lqr_weighting_study",
+                          "assumption_variants_1of2", "assumption_variants_2of2", "assumption_sweep", "assumption_sweep_figure", "lqr_weighting_study",
                           "claims", "verify_data", "report"}
     cases = {
         "plots.py": figure_rules,
@@ -95,7 +109,7 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
         "claims.py": {"claims", "report"},
         "rulegraph.py": {"rulegraph", "report"},
         # the oracle's table beside Fig. 6's open-loop curves
-        "flutter.py": {"airfoil_exact_flutter", "fig06", "fig06_paper", "verify_data", "report"},
+        "flutter.py": {"airfoil_exact_flutter", *study_figures, "verify_data", "report"},
     }
     for module, expected in cases.items():
         path = project / "src" / "aeroservo" / module

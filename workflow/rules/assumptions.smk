@@ -1,29 +1,48 @@
 # The assumptions sweep: the key results rebuilt with each alternative of each reconstructed
-# assumption (config `assumptions:`), all variants in one job (each is a few seconds of work, and
-# a job of its own would spend about as long again starting Python), gathered into one table and
-# figure.
+# assumption (config `assumptions:`), the variants shared out over two jobs (each variant is a few
+# seconds of work, and a job of its own would spend about as long again starting Python; one job
+# for all was the build's longest job, on its critical path), gathered into one table and figure.
+
+# Jobs the variants are dealt out to, in turn (one per core of the 2-core machine this is tuned on):
+# `assumption_variants_1of2`, `assumption_variants_2of2`.
+ASSUMPTION_VARIANT_JOBS = 2
 
 
-rule assumption_variants:
-    input:
-        script_inputs("sweeps", "cases"),
-    output:
-        variant_files(),
-    params:
-        # one entry per output file, in the same order
-        variants=[{"assumption": name, "value": value, "config": variant}
-                  for (name, _), (value, variant) in ASSUMPTION_VARIANTS.items()],
-    # the longest job of a build and on its critical path (then the sweep, its figure, the report):
-    # start it first
-    priority: 10
-    conda:
-        ENV
-    benchmark:
-        "results/benchmarks/assumption_variants.tsv",
-    log:
-        "results/logs/assumption_variants.log",
-    script:
-        "../scripts/assumption_variants.py"
+def variant_share(part):
+    """The ``(output file, variant)`` pairs of job ``part`` (1-based) of ASSUMPTION_VARIANT_JOBS."""
+    pairs = list(zip(variant_files(), ASSUMPTION_VARIANTS.items()))
+    return [
+        (path, {"assumption": name, "value": value, "config": variant})
+        for path, ((name, _), (value, variant)) in pairs[
+            part - 1 :: ASSUMPTION_VARIANT_JOBS
+        ]
+    ]
+
+
+for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
+    _share = variant_share(_part)
+
+    rule:
+        name:
+            f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}"
+        input:
+            script_inputs("sweeps", "cases"),
+        output:
+            [path for path, _ in _share],
+        log:
+            f"results/logs/assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}.log",
+        benchmark:
+            f"results/benchmarks/assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}.tsv"
+        # the longest jobs of a build and on its critical path (then the sweep, its figure, the
+        # report): start them first
+        priority: 10
+        conda:
+            ENV
+        params:
+            # one entry per output file, in the same order
+            variants=[variant for _, variant in _share],
+        script:
+            "../scripts/assumption_variants.py"
 
 
 rule assumption_sweep:
@@ -32,12 +51,12 @@ rule assumption_sweep:
         variants=variant_files(),
     output:
         "results/data/assumption_sweep.csv",
-    conda:
-        ENV
-    benchmark:
-        "results/benchmarks/assumption_sweep.tsv",
     log:
         "results/logs/assumption_sweep.log",
+    benchmark:
+        "results/benchmarks/assumption_sweep.tsv"
+    conda:
+        ENV
     script:
         "../scripts/assumption_sweep.py"
 
@@ -49,11 +68,11 @@ rule assumption_sweep_figure:
     output:
         png="results/figures/assumption_sweep.png",
         pdf="results/figures/assumption_sweep.pdf",
-    conda:
-        ENV
-    benchmark:
-        "results/benchmarks/assumption_sweep_figure.tsv",
     log:
         "results/logs/assumption_sweep_figure.log",
+    benchmark:
+        "results/benchmarks/assumption_sweep_figure.tsv"
+    conda:
+        ENV
     script:
         "../scripts/fig_assumption_sweep.py"

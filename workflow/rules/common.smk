@@ -1,6 +1,7 @@
 # Helpers shared by every stage: src dependency tracking, the environment of jobs, the config
 # and study validation, and the models built from them (a bad value fails at start-up, naming its key).
 import ast
+import functools
 import os
 import shlex
 import sys
@@ -195,8 +196,11 @@ def study_title(text):
     return title
 
 
+@functools.cache
 def _imports(source_name):
-    """Sibling modules of aeroservo imported by the module ``source_name`` (relative imports)."""
+    """Sibling modules of aeroservo imported by the module ``source_name`` (relative imports).
+
+    Cached: every rule asks for its modules, and parsing them again was half of start-up's CPU."""
     tree = ast.parse((SRC_PACKAGE / f"{source_name}.py").read_text())
     found = set()
     for node in ast.walk(tree):

@@ -9,6 +9,7 @@ import json
 import logging
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -51,6 +52,11 @@ def _replace_atomically(path, write):
 def write_csv(frame, path) -> None:
     """Write a DataFrame as CSV, all at once (no partial file is ever left at ``path``)."""
     _replace_atomically(path, lambda tmp: frame.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
+
+
+def copy_file(source, path) -> None:
+    """Copy a file byte for byte, all at once (no partial file is ever left at ``path``)."""
+    _replace_atomically(path, lambda tmp: shutil.copyfile(source, tmp))
 
 
 def save_figure(fig, png, pdf, dpi: int = 150) -> None:

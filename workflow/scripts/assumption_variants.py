@@ -1,6 +1,7 @@
-"""Adapter: the key results under every variant of the assumptions, one output file per variant.
+"""Adapter: the key results under a share of the variants of the assumptions, one output file per variant
+(rules ``assumption_variants_<k>of<n>``, which deal the variants out in turn).
 
-All variants run in this one process: the models and laws are rebuilt per variant, so a variant's
+The share's variants run in this one process: the models and laws are rebuilt per variant, so a variant's
 numbers are those its own job computed before, and each file is written as soon as it is done.
 """
 import adapter
