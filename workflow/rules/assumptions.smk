@@ -8,19 +8,8 @@
 ASSUMPTION_VARIANT_JOBS = 2
 
 
-def variant_share(part):
-    """The ``(output file, variant)`` pairs of job ``part`` (1-based) of ASSUMPTION_VARIANT_JOBS."""
-    pairs = list(zip(variant_files(), ASSUMPTION_VARIANTS.items()))
-    return [
-        (path, {"assumption": name, "value": value, "config": variant})
-        for path, ((name, _), (value, variant)) in pairs[
-            part - 1 :: ASSUMPTION_VARIANT_JOBS
-        ]
-    ]
-
-
 for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
-    _share = variant_share(_part)
+    _share = variant_share(_part, ASSUMPTION_VARIANT_JOBS)
 
     rule:
         name:

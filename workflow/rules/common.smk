@@ -6,6 +6,7 @@ import os
 import shlex
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 ROOT = Path(workflow.basedir)
 SRC_PACKAGE = ROOT / "src" / "aeroservo"
@@ -176,6 +177,14 @@ def variant_files(wildcards=None):
     return [f"results/assumptions/{name}/{i}.csv" for name, i in ASSUMPTION_VARIANTS]
 
 
+def variant_share(part, jobs):
+    """The ``(output file, variant)`` pairs of assumption-variant job ``part`` (1-based) of ``jobs``:
+    the variants dealt out in turn (assumptions.smk)."""
+    pairs = list(zip(variant_files(), ASSUMPTION_VARIANTS.items()))
+    return [(path, {"assumption": name, "value": value, "config": variant})
+            for path, ((name, _), (value, variant)) in pairs[part - 1::jobs]]
+
+
 def cfg(*keys):
     """A params function: the value at ``keys`` in the configuration of the output's study."""
     def lookup(wildcards):
@@ -265,6 +274,26 @@ def study_figures(root):
     if "fig06" in names:
         files += [f"{root}/figures/fig06_udes{u}.{ext}" for u in closed_loop_udes(root) for ext in ("png", "pdf")]
     return files
+
+
+def study_figure_jobs(root, figures_drawn):
+    """What the study's figure job draws (``figures_drawn`` is FIGURES_DRAWN of figures.smk):
+    ``{figure: {"draw", "data", "params", "png", "pdf"}}`` with the study's paths and values (Fig. 6
+    once per design speed), and the copies ``{figure: drawn figure}`` (fig06 is the first speed's)."""
+    wildcards = SimpleNamespace(root=root)
+    names = {Path(path).stem for path in study_figures(root)} - {"fig01"}
+    drawn = {}
+    for pattern, (draw, data, params) in figures_drawn.items():
+        for udes in closed_loop_udes(root) if "{udes}" in pattern else [None]:
+            name = pattern.format(udes=udes)
+            if name not in names:
+                continue
+            values = {key: value(wildcards) if callable(value) else value for key, value in params.items()}
+            drawn[name] = {"draw": draw, "params": values | ({"udes": udes} if udes else {}),
+                           "data": {key: f"{root}/data/{stem.format(udes=udes)}.csv" for key, stem in data.items()},
+                           **{ext: f"{root}/figures/{name}.{ext}" for ext in ("png", "pdf")}}
+    copies = {"fig06": f"fig06_udes{closed_loop_udes(root)[0]}"} if "fig06" in names else {}
+    return drawn, copies
 
 
 wildcard_constraints:

@@ -3,7 +3,6 @@
 # one job per study, `figures_<study>` (`figures_paper` for the paper), in one process: a job per
 # figure spent most of its time starting Python, pandas and matplotlib (README, "Speed").
 # FIGURES_DRAWN says which function of workflow/scripts/figures.py draws each figure, from which data.
-from types import SimpleNamespace
 
 
 rule fig01:
@@ -149,38 +148,8 @@ FIGURES_DRAWN = {
 }
 
 
-def study_figure_jobs(root):
-    """What the study's figure job draws: ``{figure: {"draw", "data", "params", "png", "pdf"}}``
-    (data and figure paths in the study's tree; Fig. 6 once per design speed), and the copies
-    ``{figure: drawn figure}`` (fig06 is the first design speed's)."""
-    wildcards = SimpleNamespace(root=root)
-    names = {Path(path).stem for path in study_figures(root)} - {"fig01"}
-    drawn, copies = {}, {}
-    for pattern, (draw, data, params) in FIGURES_DRAWN.items():
-        for udes in closed_loop_udes(root) if "{udes}" in pattern else [None]:
-            name = pattern.format(udes=udes)
-            if name not in names:
-                continue
-            drawn[name] = {
-                "draw": draw,
-                "data": {
-                    key: f"{root}/data/{stem.format(udes=udes)}.csv"
-                    for key, stem in data.items()
-                },
-                "params": {
-                    key: value(wildcards) if callable(value) else value
-                    for key, value in params.items()
-                }
-                | ({"udes": udes} if udes else {}),
-                **{ext: f"{root}/figures/{name}.{ext}" for ext in ("png", "pdf")},
-            }
-    if "fig06" in names:
-        copies["fig06"] = f"fig06_udes{closed_loop_udes(root)[0]}"
-    return drawn, copies
-
-
 for _root, _study in STUDIES.items():
-    _drawn, _copies = study_figure_jobs(_root)
+    _drawn, _copies = study_figure_jobs(_root, FIGURES_DRAWN)
     if not _drawn:
         continue
 
