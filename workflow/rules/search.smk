@@ -1,0 +1,146 @@
+# The reconstruction search (issue 9): target `reconstruction_search`, not part of `all`.
+#
+#   search_candidates  {stage}_candidates.csv: screen = default + Sobol sample; full = default + the
+#                      best screened; refine = a cloud around the best full candidate
+#   search_chunk       chunks/{stage}_<i>of<n>.csv: the claims of one chunk's candidates (resumable:
+#                      a finished chunk is never recomputed; any chunking gathers the same bytes)
+#   search_gather      {stage}.csv: the chunks of a stage, in order
+#   search_outputs     candidates.csv (one row per candidate and stage), summary.csv
+#   search_figures     figures/*.png|pdf
+
+
+include: "search_common.smk"
+
+
+wildcard_constraints:
+    stage="|".join(STAGES),
+    i=r"\d+",
+
+
+rule search_candidates:
+    """The candidates one stage evaluates."""
+    input:
+        unpack(previous_stage),
+        code=search_src(),
+    output:
+        f"{SEARCH}/{{stage}}_candidates.csv",
+    params:
+        config=search_base(["seed", "screen_candidates", "full_candidates", "refinement", "claims",
+                            "discrepancy_cap", "dimensions"]),
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/{{stage}}_candidates.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/{{stage}}_candidates.tsv",
+    script:
+        "../scripts/search_candidates.py"
+
+
+rule search_chunk:
+    """The claims of one chunk of a stage's candidates (one BLAS thread; chunks run in parallel)."""
+    input:
+        code=search_src(),
+        candidates=f"{SEARCH}/{{stage}}_candidates.csv",
+    output:
+        f"{SEARCH}/chunks/{{stage}}_{{i}}of{{n}}.csv",
+    params:
+        config=search_base(["dimensions", "grids", "evaluator"]),
+    threads: 1
+    resources:
+        runtime=60,
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/{{stage}}_{{i}}of{{n}}.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/{{stage}}_{{i}}of{{n}}.tsv",
+    script:
+        "../scripts/search_chunk.py"
+
+
+rule search_gather:
+    """A stage's claims, gathered from its chunks in order."""
+    input:
+        code=script_inputs(),
+        chunks=search_chunks,
+    output:
+        f"{SEARCH}/{{stage}}.csv",
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/{{stage}}_gather.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/{{stage}}_gather.tsv",
+    script:
+        "../scripts/search_gather.py"
+
+
+rule search_outputs:
+    """candidates.csv and summary.csv (the validation of issue 9 item 4)."""
+    input:
+        code=search_src(),
+        candidates=[f"{SEARCH}/{stage}_candidates.csv" for stage in STAGES],
+        claims=[f"{SEARCH}/{stage}.csv" for stage in STAGES],
+    output:
+        candidates=f"{SEARCH}/candidates.csv",
+        summary=f"{SEARCH}/summary.csv",
+    params:
+        config=search_base(list(SEARCH_SECTION)),
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/search_outputs.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/search_outputs.tsv",
+    script:
+        "../scripts/search_outputs.py"
+
+
+rule search_figures:
+    """Claims x best candidates, score against each dimension, the never-reproduced claims."""
+    input:
+        code=script_inputs("search_plots"),
+        candidates=f"{SEARCH}/candidates.csv",
+        summary=f"{SEARCH}/summary.csv",
+    output:
+        **{f"{name}_{ext}": f"{SEARCH}/figures/{name}.{ext}" for name in SEARCH_FIGURES for ext in ("png", "pdf")},
+    params:
+        config=search_base(["dimensions", "discrepancy_cap"]),
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/search_figures.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/search_figures.tsv",
+    script:
+        "../scripts/search_figures.py"
+
+
+rule reconstruction_search:
+    """Target: the reconstruction search (heavy; not part of `all`)."""
+    input:
+        rules.search_outputs.output,
+        rules.search_figures.output,
+
+
+rule verify_search:
+    """Target: the rebuilt search summary against results/reference/search/summary.csv (tolerances.csv)."""
+    input:
+        script_inputs("verify"),
+        "workflow/scripts/verify_references.py",
+        rebuilt=f"{SEARCH}/summary.csv",
+        reference="results/reference/search/summary.csv",
+        tolerances="results/reference/tolerances.csv",
+    output:
+        f"{SEARCH}/verify.txt",
+    params:
+        file="search/summary.csv",  # its name in tolerances.csv
+    conda:
+        ENV
+    log:
+        f"{SEARCH}/logs/verify_search.log",
+    benchmark:
+        f"{SEARCH}/benchmarks/verify_search.tsv",
+    script:
+        "../scripts/search_verify.py"
