@@ -64,7 +64,7 @@ overrides:
       chunks: {CHUNKS}
 """
 # The jobs that building the study takes (the study's own target rule has no action and runs locally).
-PLANNED = {"cost_grid_chunk": CHUNKS, "cost_grid": 1, "fig05": 1, STUDY: 1}
+PLANNED = {"cost_grid_chunk": CHUNKS, "cost_grid": 1, f"figures_{STUDY}": 1, STUDY: 1}
 
 
 def _unavailable(reason: str) -> None:
@@ -225,7 +225,7 @@ def test_chunked_study_through_slurm_plugin_matches_local_run(slurm_cluster, slu
     comments = sorted(comment for _, _, comment, _ in jobs.values())
     assert comments == sorted(
         [f"rule_cost_grid_chunk_wildcards_{wildcards}_fig05_{i}_{CHUNKS}" for i in range(1, CHUNKS + 1)]
-        + [f"rule_cost_grid_wildcards_{wildcards}_fig05", f"rule_fig05_wildcards_{wildcards}"]
+        + [f"rule_cost_grid_wildcards_{wildcards}_fig05", f"rule_figures_{STUDY}"]  # the figure job: no wildcards
     ), squeue
     # `threads` reached SLURM as CPUs: two for each chunk job, one for the others.
     cpus = {comment: int(n) for _, n, comment, _ in jobs.values()}
