@@ -58,11 +58,14 @@ def test_invalid_study_fails_at_start_up_naming_study_and_key(tmp_path, study, n
     assert not (project / "results").exists()
 
 
-def test_study_named_like_a_pipeline_rule_is_rejected_naming_the_file(tmp_path):
-    project = _project(tmp_path, {"report": _study(1)})
+@pytest.mark.parametrize("name", ["report", "paper", "figures_heavy", "assumption_variants_1of2"])
+def test_study_named_like_a_pipeline_rule_is_rejected_naming_the_file(tmp_path, name):
+    # "paper": its figure job would be figures_paper, the paper's own; figures_*, assumption_variants_*:
+    # names of rules made in loops
+    project = _project(tmp_path, {name: _study(1)})
     result = _run(project, "-n")
     message = result.stdout + result.stderr
-    assert result.returncode != 0 and "workflow/studies/report.yaml" in message and "already a rule" in message
+    assert result.returncode != 0 and f"workflow/studies/{name}.yaml" in message and "already a rule" in message
 
 
 

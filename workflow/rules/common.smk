@@ -123,9 +123,11 @@ def load_studies():
         where = f"study {name!r} ({path.relative_to(ROOT)})"
         if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
             raise WorkflowError(f"{where}: the file name must be lower case letters, digits and _ (it names the target)")
-        if name in rule_names:
-            raise WorkflowError(f"{where}: {name!r} is already a rule of the pipeline (its target would clash); "
-                                "rename the file")
+        # the rules made in loops are named figures_<study> (the paper's: figures_paper) and
+        # assumption_variants_<k>of<n>, so those names are taken too
+        if name in rule_names or name == "paper" or name.startswith(("figures_", "assumption_variants_")):
+            raise WorkflowError(f"{where}: {name!r} is already a rule of the pipeline, or the name of its "
+                                "figure job (figures_<study>) would be (its target would clash); rename the file")
         try:
             study = load_yaml(path, "a study: keys description, base, products, overrides", path.relative_to(ROOT))
             check_config(study, study_schema, where)
