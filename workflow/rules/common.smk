@@ -1,10 +1,12 @@
 # Helpers shared by every stage: src dependency tracking, the environment of jobs, the config
 # and study validation, and the models built from them (a bad value fails at start-up, naming its key).
 import ast
+import functools
 import os
 import shlex
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 ROOT = Path(workflow.basedir)
 SRC_PACKAGE = ROOT / "src" / "aeroservo"
@@ -121,9 +123,11 @@ def load_studies():
         where = f"study {name!r} ({path.relative_to(ROOT)})"
         if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
             raise WorkflowError(f"{where}: the file name must be lower case letters, digits and _ (it names the target)")
-        if name in rule_names:
-            raise WorkflowError(f"{where}: {name!r} is already a rule of the pipeline (its target would clash); "
-                                "rename the file")
+        # the rules made in loops are named figures_<study> (the paper's: figures_paper) and
+        # assumption_variants_<k>of<n>, so those names are taken too
+        if name in rule_names or name == "paper" or name.startswith(("figures_", "assumption_variants_")):
+            raise WorkflowError(f"{where}: {name!r} is already a rule of the pipeline, or the name of its "
+                                "figure job (figures_<study>) would be (its target would clash); rename the file")
         try:
             study = load_yaml(path, "a study: keys description, base, products, overrides", path.relative_to(ROOT))
             check_config(study, study_schema, where)
@@ -168,6 +172,14 @@ def variant_files(wildcards=None):
     return [f"results/assumptions/{name}/{i}.csv" for name, i in ASSUMPTION_VARIANTS]
 
 
+def variant_share(part, jobs):
+    """The ``(output file, variant)`` pairs of assumption-variant job ``part`` (1-based) of ``jobs``:
+    the variants dealt out in turn (assumptions.smk)."""
+    pairs = list(zip(variant_files(), ASSUMPTION_VARIANTS.items()))
+    return [(path, {"assumption": name, "value": value, "config": variant})
+            for path, ((name, _), (value, variant)) in pairs[part - 1::jobs]]
+
+
 def cfg(*keys):
     """A params function: the value at ``keys`` in the configuration of the output's study."""
     def lookup(wildcards):
@@ -188,8 +200,11 @@ def study_title(text):
     return title
 
 
+@functools.cache
 def _imports(source_name):
-    """Sibling modules of aeroservo imported by the module ``source_name`` (relative imports)."""
+    """Sibling modules of aeroservo imported by the module ``source_name`` (relative imports).
+
+    Cached: every rule asks for its modules, and parsing them again was half of start-up's CPU."""
     tree = ast.parse((SRC_PACKAGE / f"{source_name}.py").read_text())
     found = set()
     for node in ast.walk(tree):
@@ -254,6 +269,26 @@ def study_figures(root):
     if "fig06" in names:
         files += [f"{root}/figures/fig06_udes{u}.{ext}" for u in closed_loop_udes(root) for ext in ("png", "pdf")]
     return files
+
+
+def study_figure_jobs(root, figures_drawn):
+    """What the study's figure job draws (``figures_drawn`` is FIGURES_DRAWN of figures.smk):
+    ``{figure: {"draw", "data", "params", "png", "pdf"}}`` with the study's paths and values (Fig. 6
+    once per design speed), and the copies ``{figure: drawn figure}`` (fig06 is the first speed's)."""
+    wildcards = SimpleNamespace(root=root)
+    names = {Path(path).stem for path in study_figures(root)} - {"fig01"}
+    drawn = {}
+    for pattern, (draw, data, params) in figures_drawn.items():
+        for udes in closed_loop_udes(root) if "{udes}" in pattern else [None]:
+            name = pattern.format(udes=udes)
+            if name not in names:
+                continue
+            values = {key: value(wildcards) if callable(value) else value for key, value in params.items()}
+            drawn[name] = {"draw": draw, "params": values | ({"udes": udes} if udes else {}),
+                           "data": {key: f"{root}/data/{stem.format(udes=udes)}.csv" for key, stem in data.items()},
+                           **{ext: f"{root}/figures/{name}.{ext}" for ext in ("png", "pdf")}}
+    copies = {"fig06": f"fig06_udes{closed_loop_udes(root)[0]}"} if "fig06" in names else {}
+    return drawn, copies
 
 
 wildcard_constraints:
