@@ -14,7 +14,9 @@ SCRIPTS = ROOT / "workflow" / "scripts"
 
 # Jobs import aeroservo from src/ and the adapters' shared helpers from workflow/scripts/.
 os.environ.update(
-    PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT / "src"), str(SCRIPTS), os.environ.get("PYTHONPATH")])),
+    PYTHONPATH=os.pathsep.join(
+        filter(None, [str(ROOT / "src"), str(SCRIPTS), os.environ.get("PYTHONPATH")])
+    ),
     # one BLAS thread per job: the matrices are small and jobs run in parallel (-j2)
     OMP_NUM_THREADS="1",
     OPENBLAS_NUM_THREADS="1",
@@ -28,7 +30,8 @@ def quote_script_interpreter():
     """Let ``script:`` jobs run when the interpreter's path needs shell quoting (a clone or venv
     whose path has a space): Snakemake 9 runs ``{py_exec} {fname:q}``, the interpreter unquoted,
     and every job fails with "exit status 127" (snakemake/snakemake#2645). The runner's command
-    is wrapped to quote it; if Snakemake's runner is not the one known here, stop, saying why."""
+    is wrapped to quote it; if Snakemake's runner is not the one known here, stop, saying why.
+    """
     import inspect
 
     from snakemake.script import PythonScript
@@ -39,9 +42,11 @@ def quote_script_interpreter():
     if "{py_exec:q}" in source:
         return  # fixed upstream
     if '"{py_exec} {fname:q}"' not in source:
-        raise WorkflowError(f"the Python interpreter's path {sys.executable!r} needs shell quoting (a space?), and "
-                            "this Snakemake version's script runner is not one this workflow knows how to quote "
-                            "(snakemake/snakemake#2645); use a clone and venv whose paths have no spaces")
+        raise WorkflowError(
+            f"the Python interpreter's path {sys.executable!r} needs shell quoting (a space?), and "
+            "this Snakemake version's script runner is not one this workflow knows how to quote "
+            "(snakemake/snakemake#2645); use a clone and venv whose paths have no spaces"
+        )
     run = PythonScript._execute_cmd
 
     def run_quoted(self, cmd, **kwargs):
@@ -54,11 +59,22 @@ def quote_script_interpreter():
 
 quote_script_interpreter()
 
-from aeroservo.cases import aircraft_from_config, airfoil_from_config, check_assumption_ranges, tailoring_settings  # noqa: E402
-from aeroservo.search import deep_merge  # noqa: E402 - one definition, shared with the search
+from aeroservo.cases import (
+    aircraft_from_config,
+    airfoil_from_config,
+    check_assumption_ranges,
+    tailoring_settings,
+)  # noqa: E402
+from aeroservo.search import (
+    deep_merge,
+)  # noqa: E402 - one definition, shared with the search
 from aeroservo.tailoring import validate_settings  # noqa: E402
 from aeroservo.products import COST_GRID_FIGURES, udes_label  # noqa: E402
-from config_checks import ConfigError, check_config, load_yaml  # noqa: E402 (workflow/scripts)
+from config_checks import (
+    ConfigError,
+    check_config,
+    load_yaml,
+)  # noqa: E402 (workflow/scripts)
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 STUDY_SCHEMA = ROOT / "workflow" / "schemas" / "study.schema.yaml"
@@ -67,10 +83,19 @@ PAPER_ROOT = "results"
 
 # What each product of a study builds, by base model (figure names as in the paper).
 PRODUCT_FIGURES = {
-    "airfoil": {"boundaries": ["fig06"], "cost_grid": ["fig05"], "pole_zero": ["fig08"],
-                "tailoring": ["fig07", "fig09"]},
-    "aircraft": {"schematic": ["fig01"], "boundaries": ["fig02"], "cost_grid": ["fig03"], "pole_zero": ["fig04"],
-                 "tailoring": ["fig10", "fig11", "fig12", "fig13"]},
+    "airfoil": {
+        "boundaries": ["fig06"],
+        "cost_grid": ["fig05"],
+        "pole_zero": ["fig08"],
+        "tailoring": ["fig07", "fig09"],
+    },
+    "aircraft": {
+        "schematic": ["fig01"],
+        "boundaries": ["fig02"],
+        "cost_grid": ["fig03"],
+        "pole_zero": ["fig04"],
+        "tailoring": ["fig10", "fig11", "fig12", "fig13"],
+    },
 }
 
 
@@ -79,12 +104,19 @@ def check_models(cfg, where):
     try:
         check_assumption_ranges(cfg["assumptions"])
         airfoil = airfoil_from_config(cfg["airfoil"], cfg["assumptions"])
-        aircraft = aircraft_from_config(cfg["airfoil"], cfg["aircraft"], cfg["assumptions"])
+        aircraft = aircraft_from_config(
+            cfg["airfoil"], cfg["aircraft"], cfg["assumptions"]
+        )
         for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):
             entry = cfg["tailoring"][run]
             try:
-                validate_settings(model, entry["design0"],
-                                  tailoring_settings(entry, cfg["control"], cfg["assumptions"], model))
+                validate_settings(
+                    model,
+                    entry["design0"],
+                    tailoring_settings(
+                        entry, cfg["control"], cfg["assumptions"], model
+                    ),
+                )
             except ValueError as error:
                 raise ValueError(f"tailoring.{run}: {error}") from None
     except (ValueError, TypeError) as error:
@@ -98,7 +130,9 @@ def study_files():
     for path in paths:
         if stems.count(path.stem) > 1:
             twins = [str(p.relative_to(ROOT)) for p in paths if p.stem == path.stem]
-            raise WorkflowError(f"study {path.stem!r}: two files {twins} define it; keep one")
+            raise WorkflowError(
+                f"study {path.stem!r}: two files {twins} define it; keep one"
+            )
     return paths
 
 
@@ -114,22 +148,43 @@ def load_studies():
         raise WorkflowError(str(error)) from None
     check_models(config, "config")
     # a study's target rule is named after it, so it must not take a pipeline rule's name
-    rule_names = {"all"} | {m.group(1) for smk in (ROOT / "workflow" / "rules").glob("*.smk")
-                            for m in re.finditer(r"^rule\s+(\w+)\s*:", smk.read_text(), re.M)}
-    studies = {PAPER_ROOT: {"name": "paper", "config": config, "base": ["airfoil", "aircraft"],
-                            "products": sorted(PRODUCT_FIGURES["aircraft"])}}
+    rule_names = {"all"} | {
+        m.group(1)
+        for smk in (ROOT / "workflow" / "rules").glob("*.smk")
+        for m in re.finditer(r"^rule\s+(\w+)\s*:", smk.read_text(), re.M)
+    }
+    studies = {
+        PAPER_ROOT: {
+            "name": "paper",
+            "config": config,
+            "base": ["airfoil", "aircraft"],
+            "products": sorted(PRODUCT_FIGURES["aircraft"]),
+        }
+    }
     for path in study_files():
         name = path.stem
         where = f"study {name!r} ({path.relative_to(ROOT)})"
         if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
-            raise WorkflowError(f"{where}: the file name must be lower case letters, digits and _ (it names the target)")
+            raise WorkflowError(
+                f"{where}: the file name must be lower case letters, digits and _ (it names the target)"
+            )
         # the rules made in loops are named figures_<study> (the paper's: figures_paper) and
         # assumption_variants_<k>of<n>, so those names are taken too
-        if name in rule_names or name == "paper" or name.startswith(("figures_", "assumption_variants_")):
-            raise WorkflowError(f"{where}: {name!r} is already a rule of the pipeline, or the name of its "
-                                "figure job (figures_<study>) would be (its target would clash); rename the file")
+        if (
+            name in rule_names
+            or name == "paper"
+            or name.startswith(("figures_", "assumption_variants_"))
+        ):
+            raise WorkflowError(
+                f"{where}: {name!r} is already a rule of the pipeline, or the name of its "
+                "figure job (figures_<study>) would be (its target would clash); rename the file"
+            )
         try:
-            study = load_yaml(path, "a study: keys description, base, products, overrides", path.relative_to(ROOT))
+            study = load_yaml(
+                path,
+                "a study: keys description, base, products, overrides",
+                path.relative_to(ROOT),
+            )
             check_config(study, study_schema, where)
             merged = deep_merge(copy.deepcopy(config), study.get("overrides", {}))
             check_config(merged, config_schema, f"{where}, merged onto the config")
@@ -139,10 +194,17 @@ def load_studies():
         base = [study["base"]]
         unknown = sorted(set(study["products"]) - set(PRODUCT_FIGURES[study["base"]]))
         if unknown:
-            raise WorkflowError(f"{where}: products {unknown} do not exist for base {study['base']!r}; "
-                                f"valid: {sorted(PRODUCT_FIGURES[study['base']])}")
-        studies[f"results/studies/{name}"] = {"name": name, "config": merged, "base": base,
-                                              "products": study["products"], "description": study["description"]}
+            raise WorkflowError(
+                f"{where}: products {unknown} do not exist for base {study['base']!r}; "
+                f"valid: {sorted(PRODUCT_FIGURES[study['base']])}"
+            )
+        studies[f"results/studies/{name}"] = {
+            "name": name,
+            "config": merged,
+            "base": base,
+            "products": study["products"],
+            "description": study["description"],
+        }
     return studies
 
 
@@ -159,7 +221,9 @@ def load_assumption_variants():
     variants = {("baseline", 0): (None, config)}
     for name, entry in config["assumptions"].items():
         for i, value in enumerate(entry["alternatives"], start=1):
-            variant = deep_merge(copy.deepcopy(config), {"assumptions": {name: {"value": value}}})
+            variant = deep_merge(
+                copy.deepcopy(config), {"assumptions": {name: {"value": value}}}
+            )
             check_models(variant, f"assumption sweep {name} = {value!r}")
             variants[(name, i)] = (value, variant)
     return variants
@@ -176,27 +240,34 @@ def variant_share(part, jobs):
     """The ``(output file, variant)`` pairs of assumption-variant job ``part`` (1-based) of ``jobs``:
     the variants dealt out in turn (assumptions.smk)."""
     pairs = list(zip(variant_files(), ASSUMPTION_VARIANTS.items()))
-    return [(path, {"assumption": name, "value": value, "config": variant})
-            for path, ((name, _), (value, variant)) in pairs[part - 1::jobs]]
+    return [
+        (path, {"assumption": name, "value": value, "config": variant})
+        for path, ((name, _), (value, variant)) in pairs[part - 1 :: jobs]
+    ]
 
 
 def cfg(*keys):
     """A params function: the value at ``keys`` in the configuration of the output's study."""
+
     def lookup(wildcards):
         node = STUDIES[wildcards.root]["config"]
         for key in keys:
             node = node[key]
         return node
+
     return lookup
 
 
 def study_title(text):
     """A params function: a figure title, ``text`` or ``text(config)`` for the output's study,
-    prefixed with the study's name outside the paper's own tree (so a study's figure says what it is)."""
+    prefixed with the study's name outside the paper's own tree (so a study's figure says what it is).
+    """
+
     def title(wildcards):
         study = STUDIES[wildcards.root]
         made = text(study["config"]) if callable(text) else text
         return made if wildcards.root == PAPER_ROOT else f"{study['name']}: {made}"
+
     return title
 
 
@@ -204,7 +275,8 @@ def study_title(text):
 def _imports(source_name):
     """Sibling modules of aeroservo imported by the module ``source_name`` (relative imports).
 
-    Cached: every rule asks for its modules, and parsing them again was half of start-up's CPU."""
+    Cached: every rule asks for its modules, and parsing them again was half of start-up's CPU.
+    """
     tree = ast.parse((SRC_PACKAGE / f"{source_name}.py").read_text())
     found = set()
     for node in ast.walk(tree):
@@ -212,7 +284,11 @@ def _imports(source_name):
             found.update(alias.name for alias in node.names)  # from . import lqr
         elif isinstance(node, ast.ImportFrom) and node.level == 1:
             found.add(node.module.split(".")[0])
-        elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("aeroservo."):
+        elif (
+            isinstance(node, ast.ImportFrom)
+            and node.module
+            and node.module.startswith("aeroservo.")
+        ):
             found.add(node.module.split(".")[1])
     return found
 
@@ -220,7 +296,8 @@ def _imports(source_name):
 def src(*names):
     """The src files that the modules ``names`` use, transitively: declared as rule inputs
     so that a change to a src module reruns exactly the targets whose code imports it.
-    (``aeroservo/__init__.py`` only re-exports names and is deliberately not tracked.)"""
+    (``aeroservo/__init__.py`` only re-exports names and is deliberately not tracked.)
+    """
     seen, todo = set(), list(names)
     while todo:
         name = todo.pop()
@@ -241,8 +318,13 @@ COST_GRID_MODEL = COST_GRID_FIGURES
 
 def cost_grid_chunks(wildcards):
     """The chunk files a cost grid is gathered from (``cost_grid.<model>.chunks`` of its study)."""
-    n = STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]]["chunks"]
-    return [f"{wildcards.root}/chunks/{wildcards.fig}_cost_chunk{i}of{n}.csv" for i in range(1, n + 1)]
+    n = STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]][
+        "chunks"
+    ]
+    return [
+        f"{wildcards.root}/chunks/{wildcards.fig}_cost_chunk{i}of{n}.csv"
+        for i in range(1, n + 1)
+    ]
 
 
 def closed_loop_udes(root):
@@ -252,29 +334,46 @@ def closed_loop_udes(root):
 def first_closed_loop_figure(wildcards):
     """Fig. 6 proper: the closed loop designed at the first configured speed."""
     udes = closed_loop_udes(wildcards.root)[0]
-    return {ext: f"{wildcards.root}/figures/fig06_udes{udes}.{ext}" for ext in ("png", "pdf")}
+    return {
+        ext: f"{wildcards.root}/figures/fig06_udes{udes}.{ext}"
+        for ext in ("png", "pdf")
+    }
 
 
 def figure(name):
     """The PNG and PDF patterns of a figure in any study, e.g. figure("fig02")."""
-    return {"png": f"{{root}}/figures/{name}.png", "pdf": f"{{root}}/figures/{name}.pdf"}
+    return {
+        "png": f"{{root}}/figures/{name}.png",
+        "pdf": f"{{root}}/figures/{name}.pdf",
+    }
 
 
 def study_figures(root):
     """Every figure file a study's products build (the paper: all of them)."""
     study = STUDIES[root]
-    names = sorted({fig for base in study["base"] for product in study["products"]
-                    for fig in PRODUCT_FIGURES[base].get(product, [])})
+    names = sorted(
+        {
+            fig
+            for base in study["base"]
+            for product in study["products"]
+            for fig in PRODUCT_FIGURES[base].get(product, [])
+        }
+    )
     files = [f"{root}/figures/{name}.{ext}" for name in names for ext in ("png", "pdf")]
     if "fig06" in names:
-        files += [f"{root}/figures/fig06_udes{u}.{ext}" for u in closed_loop_udes(root) for ext in ("png", "pdf")]
+        files += [
+            f"{root}/figures/fig06_udes{u}.{ext}"
+            for u in closed_loop_udes(root)
+            for ext in ("png", "pdf")
+        ]
     return files
 
 
 def study_figure_jobs(root, figures_drawn):
     """What the study's figure job draws (``figures_drawn`` is FIGURES_DRAWN of figures.smk):
     ``{figure: {"draw", "data", "params", "png", "pdf"}}`` with the study's paths and values (Fig. 6
-    once per design speed), and the copies ``{figure: drawn figure}`` (fig06 is the first speed's)."""
+    once per design speed), and the copies ``{figure: drawn figure}`` (fig06 is the first speed's).
+    """
     wildcards = SimpleNamespace(root=root)
     names = {Path(path).stem for path in study_figures(root)} - {"fig01"}
     drawn = {}
@@ -283,11 +382,22 @@ def study_figure_jobs(root, figures_drawn):
             name = pattern.format(udes=udes)
             if name not in names:
                 continue
-            values = {key: value(wildcards) if callable(value) else value for key, value in params.items()}
-            drawn[name] = {"draw": draw, "params": values | ({"udes": udes} if udes else {}),
-                           "data": {key: f"{root}/data/{stem.format(udes=udes)}.csv" for key, stem in data.items()},
-                           **{ext: f"{root}/figures/{name}.{ext}" for ext in ("png", "pdf")}}
-    copies = {"fig06": f"fig06_udes{closed_loop_udes(root)[0]}"} if "fig06" in names else {}
+            values = {
+                key: value(wildcards) if callable(value) else value
+                for key, value in params.items()
+            }
+            drawn[name] = {
+                "draw": draw,
+                "params": values | ({"udes": udes} if udes else {}),
+                "data": {
+                    key: f"{root}/data/{stem.format(udes=udes)}.csv"
+                    for key, stem in data.items()
+                },
+                **{ext: f"{root}/figures/{name}.{ext}" for ext in ("png", "pdf")},
+            }
+    copies = (
+        {"fig06": f"fig06_udes{closed_loop_udes(root)[0]}"} if "fig06" in names else {}
+    )
     return drawn, copies
 
 

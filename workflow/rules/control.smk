@@ -2,7 +2,6 @@
 # boundaries (Fig. 6) and pole-zero migrations (Figs. 4, 8).
 
 
-
 wildcard_constraints:
     udes=r"\d+\.\d+",
     fig=r"fig0[35]",
@@ -16,6 +15,14 @@ rule cost_grid_chunk:
         script_inputs("products"),
     output:
         "{root}/chunks/{fig}_cost_chunk{chunk}of{n}.csv",
+    log:
+        "{root}/logs/{fig}_cost_chunk{chunk}of{n}.log",
+    benchmark:
+        "{root}/benchmarks/cost_grid_chunk_{fig}_chunk{chunk}of{n}.tsv"
+    conda:
+        ENV
+    # the study's own control.workers (Snakemake caps it at --cores; SLURM gets it as CPUs per task)
+    threads: cfg("control", "workers")
     params:
         grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
         model=lambda w: COST_GRID_MODEL[w.fig],
@@ -23,14 +30,6 @@ rule cost_grid_chunk:
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
-    # the study's own control.workers (Snakemake caps it at --cores; SLURM gets it as CPUs per task)
-    threads: cfg("control", "workers")
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/cost_grid_chunk_{fig}_chunk{chunk}of{n}.tsv",
-    log:
-        "{root}/logs/{fig}_cost_chunk{chunk}of{n}.log",
     script:
         "../scripts/cost_grid_chunk.py"
 
@@ -43,6 +42,12 @@ rule cost_grid:
     output:
         cost="{root}/data/{fig}_cost.csv",
         boundaries="{root}/data/{fig}_open_loop_boundaries.csv",
+    log:
+        "{root}/logs/{fig}_cost_grid.log",
+    benchmark:
+        "{root}/benchmarks/cost_grid_{fig}.tsv"
+    conda:
+        ENV
     params:
         grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
         model=lambda w: COST_GRID_MODEL[w.fig],
@@ -50,12 +55,6 @@ rule cost_grid:
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         sweep_points=cfg("stability", "sweep_points"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/cost_grid_{fig}.tsv",
-    log:
-        "{root}/logs/{fig}_cost_grid.log",
     script:
         "../scripts/cost_grid_gather.py"
 
@@ -66,18 +65,18 @@ rule airfoil_closed_loop_boundaries:
     output:
         crossings="{root}/data/fig06_closed_loop_udes{udes}_crossings.csv",
         boundaries="{root}/data/fig06_closed_loop_udes{udes}_boundaries.csv",
+    log:
+        "{root}/logs/airfoil_closed_loop_boundaries_udes{udes}.log",
+    benchmark:
+        "{root}/benchmarks/airfoil_closed_loop_boundaries_udes{udes}.tsv"
+    conda:
+        ENV
     params:
         grid=cfg("closed_loop"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
         sweep_points=cfg("stability", "sweep_points"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/airfoil_closed_loop_boundaries_udes{udes}.tsv",
-    log:
-        "{root}/logs/airfoil_closed_loop_boundaries_udes{udes}.log",
     script:
         "../scripts/closed_loop_boundaries.py"
 
@@ -87,17 +86,17 @@ rule aircraft_pole_zero:
         script_inputs("products"),
     output:
         "{root}/data/fig04_poles_zeros.csv",
+    log:
+        "{root}/logs/aircraft_pole_zero.log",
+    benchmark:
+        "{root}/benchmarks/aircraft_pole_zero.tsv"
+    conda:
+        ENV
     params:
         grid=cfg("pole_zero", "aircraft"),
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/aircraft_pole_zero.tsv",
-    log:
-        "{root}/logs/aircraft_pole_zero.log",
     script:
         "../scripts/pole_zero.py"
 
@@ -108,16 +107,16 @@ rule airfoil_pole_zero:
         history="{root}/data/fig07_airfoil_history.csv",
     output:
         "{root}/data/fig08_poles_zeros.csv",
+    log:
+        "{root}/logs/airfoil_pole_zero.log",
+    benchmark:
+        "{root}/benchmarks/airfoil_pole_zero.tsv"
+    conda:
+        ENV
     params:
         grid=cfg("pole_zero", "airfoil"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/airfoil_pole_zero.tsv",
-    log:
-        "{root}/logs/airfoil_pole_zero.log",
     script:
         "../scripts/pole_zero.py"
 
@@ -127,17 +126,17 @@ rule lqr_weighting_study:
         script_inputs("sweeps", "cases"),
     output:
         "{root}/data/lqr_weighting_study.csv",
+    log:
+        "{root}/logs/lqr_weighting_study.log",
+    benchmark:
+        "{root}/benchmarks/lqr_weighting_study.tsv"
+    conda:
+        ENV
     params:
         study=cfg("weighting_study"),
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/lqr_weighting_study.tsv",
-    log:
-        "{root}/logs/lqr_weighting_study.log",
     script:
         "../scripts/lqr_weighting_study.py"

@@ -8,18 +8,18 @@ rule aircraft_open_loop_boundaries:
     output:
         crossings="{root}/data/fig02_crossings.csv",
         boundaries="{root}/data/fig02_boundaries.csv",
+    log:
+        "{root}/logs/aircraft_open_loop_boundaries.log",
+    benchmark:
+        "{root}/benchmarks/aircraft_open_loop_boundaries.tsv"
+    conda:
+        ENV
     params:
         grid=cfg("open_loop", "aircraft"),
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         sweep_points=cfg("stability", "sweep_points"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/aircraft_open_loop_boundaries.tsv",
-    log:
-        "{root}/logs/aircraft_open_loop_boundaries.log",
     script:
         "../scripts/open_loop_boundaries.py"
 
@@ -30,17 +30,17 @@ rule airfoil_open_loop_boundaries:
     output:
         crossings="{root}/data/fig06_open_loop_crossings.csv",
         boundaries="{root}/data/fig06_open_loop_boundaries.csv",
+    log:
+        "{root}/logs/airfoil_open_loop_boundaries.log",
+    benchmark:
+        "{root}/benchmarks/airfoil_open_loop_boundaries.tsv"
+    conda:
+        ENV
     params:
         grid=cfg("open_loop", "airfoil"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
         sweep_points=cfg("stability", "sweep_points"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/airfoil_open_loop_boundaries.tsv",
-    log:
-        "{root}/logs/airfoil_open_loop_boundaries.log",
     script:
         "../scripts/open_loop_boundaries.py"
 
@@ -51,15 +51,15 @@ rule airfoil_exact_flutter:
         open_boundaries="{root}/data/fig06_open_loop_boundaries.csv",
     output:
         "{root}/data/fig06_exact_flutter.csv",
-    params:
-        U_max=cfg("open_loop", "airfoil", "U_max"),
-        airfoil=cfg("airfoil"),
-        assumptions=cfg("assumptions"),
-    conda:
-        ENV
     log:
         "{root}/logs/airfoil_exact_flutter.log",
     benchmark:
         "{root}/benchmarks/airfoil_exact_flutter.tsv"
+    conda:
+        ENV
+    params:
+        U_max=cfg("open_loop", "airfoil", "U_max"),
+        airfoil=cfg("airfoil"),
+        assumptions=cfg("assumptions"),
     script:
         "../scripts/exact_flutter.py"

@@ -6,8 +6,16 @@ from adapter import git_state  # noqa: E402
 from aeroservo.claims import source_files as claim_source_files  # noqa: E402
 
 # A claim whose table the DAG does not make (yet) is reported as pending, not waited for.
-CLAIM_DATA = [f"results/data/{name}" for name in claim_source_files() if f"results/data/{name}" in DATA_TARGETS]
-REPORT_FIGURES = sorted(p for p in DEFAULT_TARGETS if p.startswith("results/figures/") and p.endswith(".png"))
+CLAIM_DATA = [
+    f"results/data/{name}"
+    for name in claim_source_files()
+    if f"results/data/{name}" in DATA_TARGETS
+]
+REPORT_FIGURES = sorted(
+    p
+    for p in DEFAULT_TARGETS
+    if p.startswith("results/figures/") and p.endswith(".png")
+)
 
 
 rule claims:
@@ -17,14 +25,14 @@ rule claims:
         data=CLAIM_DATA,
     output:
         "results/claims.csv",
-    params:
-        context={"omega_h": config["airfoil"]["omega_h"]},
-    conda:
-        ENV
-    benchmark:
-        "results/benchmarks/claims.tsv",
     log:
         "results/logs/claims.log",
+    benchmark:
+        "results/benchmarks/claims.tsv"
+    conda:
+        ENV
+    params:
+        context={"omega_h": config["airfoil"]["omega_h"]},
     script:
         "../scripts/evaluate_claims.py"
 
@@ -34,17 +42,20 @@ rule rulegraph:
     input:
         script_inputs("rulegraph"),
         "Snakefile",
-        sorted(str(p.relative_to(ROOT)) for p in (ROOT / "workflow" / "rules").glob("*.smk")),
+        sorted(
+            str(p.relative_to(ROOT))
+            for p in (ROOT / "workflow" / "rules").glob("*.smk")
+        ),
     output:
         edges="results/dag/rulegraph.csv",
         png="results/dag/rulegraph.png",
         pdf="results/dag/rulegraph.pdf",
-    conda:
-        ENV
-    benchmark:
-        "results/benchmarks/rulegraph.tsv",
     log:
         "results/logs/rulegraph.log",
+    benchmark:
+        "results/benchmarks/rulegraph.tsv"
+    conda:
+        ENV
     script:
         "../scripts/rulegraph.py"
 
@@ -68,15 +79,15 @@ rule report:
         rulegraph=rules.rulegraph.output.png,
     output:
         REPORT,
+    log:
+        "results/logs/report.log",
+    benchmark:
+        "results/benchmarks/report.tsv"
+    conda:
+        ENV
     params:
         # the report states the commit it was built from, so a new commit rebuilds it
         commit=git_state(ROOT)["commit"],
         config=config,
-    conda:
-        ENV
-    benchmark:
-        "results/benchmarks/report.tsv",
-    log:
-        "results/logs/report.log",
     script:
         "../scripts/render_report.py"

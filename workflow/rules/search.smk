@@ -24,15 +24,24 @@ rule search_candidates:
         code=search_src(),
     output:
         f"{SEARCH}/{{stage}}_candidates.csv",
-    params:
-        config=search_base(["seed", "screen_candidates", "full_candidates", "refinement", "claims",
-                            "discrepancy_cap", "dimensions"]),
-    conda:
-        ENV
     log:
         f"{SEARCH}/logs/{{stage}}_candidates.log",
     benchmark:
-        f"{SEARCH}/benchmarks/{{stage}}_candidates.tsv",
+        f"{SEARCH}/benchmarks/{{stage}}_candidates.tsv"
+    conda:
+        ENV
+    params:
+        config=search_base(
+            [
+                "seed",
+                "screen_candidates",
+                "full_candidates",
+                "refinement",
+                "claims",
+                "discrepancy_cap",
+                "dimensions",
+            ]
+        ),
     script:
         "../scripts/search_candidates.py"
 
@@ -44,17 +53,17 @@ rule search_chunk:
         candidates=f"{SEARCH}/{{stage}}_candidates.csv",
     output:
         f"{SEARCH}/chunks/{{stage}}_{{i}}of{{n}}.csv",
-    params:
-        config=search_base(["dimensions", "grids", "evaluator"]),
-    threads: 1
-    resources:
-        runtime=60,
-    conda:
-        ENV
     log:
         f"{SEARCH}/logs/{{stage}}_{{i}}of{{n}}.log",
     benchmark:
-        f"{SEARCH}/benchmarks/{{stage}}_{{i}}of{{n}}.tsv",
+        f"{SEARCH}/benchmarks/{{stage}}_{{i}}of{{n}}.tsv"
+    conda:
+        ENV
+    threads: 1
+    resources:
+        runtime=60,
+    params:
+        config=search_base(["dimensions", "grids", "evaluator"]),
     script:
         "../scripts/search_chunk.py"
 
@@ -66,12 +75,12 @@ rule search_gather:
         chunks=search_chunks,
     output:
         f"{SEARCH}/{{stage}}.csv",
-    conda:
-        ENV
     log:
         f"{SEARCH}/logs/{{stage}}_gather.log",
     benchmark:
-        f"{SEARCH}/benchmarks/{{stage}}_gather.tsv",
+        f"{SEARCH}/benchmarks/{{stage}}_gather.tsv"
+    conda:
+        ENV
     script:
         "../scripts/search_gather.py"
 
@@ -85,14 +94,14 @@ rule search_outputs:
     output:
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
-    params:
-        config=search_base(list(SEARCH_SECTION)),
-    conda:
-        ENV
     log:
         f"{SEARCH}/logs/search_outputs.log",
     benchmark:
-        f"{SEARCH}/benchmarks/search_outputs.tsv",
+        f"{SEARCH}/benchmarks/search_outputs.tsv"
+    conda:
+        ENV
+    params:
+        config=search_base(list(SEARCH_SECTION)),
     script:
         "../scripts/search_outputs.py"
 
@@ -104,15 +113,19 @@ rule search_figures:
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
     output:
-        **{f"{name}_{ext}": f"{SEARCH}/figures/{name}.{ext}" for name in SEARCH_FIGURES for ext in ("png", "pdf")},
-    params:
-        config=search_base(["dimensions", "discrepancy_cap"]),
-    conda:
-        ENV
+        **{
+            f"{name}_{ext}": f"{SEARCH}/figures/{name}.{ext}"
+            for name in SEARCH_FIGURES
+            for ext in ("png", "pdf")
+        },
     log:
         f"{SEARCH}/logs/search_figures.log",
     benchmark:
-        f"{SEARCH}/benchmarks/search_figures.tsv",
+        f"{SEARCH}/benchmarks/search_figures.tsv"
+    conda:
+        ENV
+    params:
+        config=search_base(["dimensions", "discrepancy_cap"]),
     script:
         "../scripts/search_figures.py"
 
@@ -134,13 +147,13 @@ rule verify_search:
         tolerances="results/reference/tolerances.csv",
     output:
         f"{SEARCH}/verify.txt",
-    params:
-        file="search/summary.csv",  # its name in tolerances.csv
-    conda:
-        ENV
     log:
         f"{SEARCH}/logs/verify_search.log",
     benchmark:
-        f"{SEARCH}/benchmarks/verify_search.tsv",
+        f"{SEARCH}/benchmarks/verify_search.tsv"
+    conda:
+        ENV
+    params:
+        file="search/summary.csv",  # its name in tolerances.csv
     script:
         "../scripts/search_verify.py"

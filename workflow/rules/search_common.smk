@@ -1,10 +1,21 @@
 # Helpers of the reconstruction search's rules (workflow/rules/search.smk): its configuration
 # checked at start-up, the configuration each job reads, and the chunk files of each stage.
-from aeroservo.search import STAGES, evaluator_claim_ids, n_chunks, nested, resolve_evaluator, validate_search  # noqa: E402
+from aeroservo.search import (
+    STAGES,
+    evaluator_claim_ids,
+    n_chunks,
+    nested,
+    resolve_evaluator,
+    validate_search,
+)  # noqa: E402
 
 SEARCH = "results/search"
 SEARCH_SECTION = config["reconstruction_search"]
-SEARCH_FIGURES = ["search_claims", "search_score_by_dimension", "search_never_reproduced"]
+SEARCH_FIGURES = [
+    "search_claims",
+    "search_score_by_dimension",
+    "search_never_reproduced",
+]
 
 
 def check_search(cfg):
@@ -25,11 +36,15 @@ def check_search(cfg):
     base = {k: v for k, v in cfg.items() if k != "reconstruction_search"}
     for d in dimensions:
         for value in (d.lo, d.hi) if d.numeric else d.choices:
-            error = jsonschema.exceptions.best_match(validator.iter_errors(deep_merge(base, nested({d.key: value}))))
+            error = jsonschema.exceptions.best_match(
+                validator.iter_errors(deep_merge(base, nested({d.key: value})))
+            )
             if error is not None:
                 where = ".".join(map(str, error.absolute_path))
-                raise WorkflowError(f"config: reconstruction_search.dimensions.{d.name}: value {value!r} at "
-                                    f"{d.key} is not a valid configuration ({where}: {error.message})")
+                raise WorkflowError(
+                    f"config: reconstruction_search.dimensions.{d.name}: value {value!r} at "
+                    f"{d.key} is not a valid configuration ({where}: {error.message})"
+                )
     return dimensions
 
 
@@ -38,7 +53,8 @@ SEARCH_DIMENSIONS = check_search(config)
 
 def search_base(section_keys):
     """The configuration a search job reads: every section but the search's own, plus the search
-    keys it needs (so that, e.g., a new held-out partition does not rerun the claim evaluations)."""
+    keys it needs (so that, e.g., a new held-out partition does not rerun the claim evaluations).
+    """
     base = {k: v for k, v in config.items() if k != "reconstruction_search"}
     base["reconstruction_search"] = {k: SEARCH_SECTION[k] for k in section_keys}
     return base
@@ -47,7 +63,11 @@ def search_base(section_keys):
 def search_src():
     """src modules of the search and of its evaluator (when it lives in src/aeroservo)."""
     evaluator_module = SEARCH_SECTION["evaluator"].split(":")[0]
-    names = ["search"] + ([evaluator_module.split(".")[1]] if evaluator_module.startswith("aeroservo.") else [])
+    names = ["search"] + (
+        [evaluator_module.split(".")[1]]
+        if evaluator_module.startswith("aeroservo.")
+        else []
+    )
     return script_inputs(*names)
 
 
@@ -62,4 +82,7 @@ def previous_stage(wildcards):
     if index == 0:
         return {}
     before = STAGES[index - 1]
-    return {"candidates": f"{SEARCH}/{before}_candidates.csv", "claims": f"{SEARCH}/{before}.csv"}
+    return {
+        "candidates": f"{SEARCH}/{before}_candidates.csv",
+        "claims": f"{SEARCH}/{before}.csv",
+    }

@@ -6,6 +6,6 @@ for _root, _study in STUDIES.items():
     rule:
         name:
             _study["name"]
+        default_target: False
         input:
             study_figures(_root) + study_data(_root),
-        default_target: False

@@ -7,17 +7,17 @@ rule airfoil_tailoring:
         script_inputs("evaluation"),
     output:
         "{root}/data/fig07_airfoil_history.csv",
+    log:
+        "{root}/logs/airfoil_tailoring.log",
+    benchmark:
+        "{root}/benchmarks/airfoil_tailoring.tsv"
+    conda:
+        ENV
     params:
         run=cfg("tailoring", "airfoil"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/airfoil_tailoring.tsv",
-    log:
-        "{root}/logs/airfoil_tailoring.log",
     script:
         "../scripts/tailoring_run.py"
 
@@ -27,18 +27,18 @@ rule aircraft_tailoring:
         script_inputs("evaluation"),
     output:
         "{root}/data/fig10_aircraft_history.csv",
+    log:
+        "{root}/logs/aircraft_tailoring.log",
+    benchmark:
+        "{root}/benchmarks/aircraft_tailoring.tsv"
+    conda:
+        ENV
     params:
         run=cfg("tailoring", "aircraft"),
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/aircraft_tailoring.tsv",
-    log:
-        "{root}/logs/aircraft_tailoring.log",
     script:
         "../scripts/tailoring_run.py"
 
@@ -49,18 +49,18 @@ rule airfoil_root_locus:
         history="{root}/data/fig07_airfoil_history.csv",
     output:
         "{root}/data/fig09_root_locus.csv",
+    log:
+        "{root}/logs/airfoil_root_locus.log",
+    benchmark:
+        "{root}/benchmarks/airfoil_root_locus.tsv"
+    conda:
+        ENV
     params:
         run=cfg("tailoring", "airfoil"),
         U=cfg("tailoring", "root_locus", "airfoil_U"),
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/airfoil_root_locus.tsv",
-    log:
-        "{root}/logs/airfoil_root_locus.log",
     script:
         "../scripts/root_locus.py"
 
@@ -71,6 +71,12 @@ rule aircraft_root_locus:
         history="{root}/data/fig10_aircraft_history.csv",
     output:
         "{root}/data/fig13_root_locus.csv",
+    log:
+        "{root}/logs/aircraft_root_locus.log",
+    benchmark:
+        "{root}/benchmarks/aircraft_root_locus.tsv"
+    conda:
+        ENV
     params:
         run=cfg("tailoring", "aircraft"),
         U=cfg("tailoring", "root_locus", "aircraft_U"),
@@ -78,12 +84,6 @@ rule aircraft_root_locus:
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/aircraft_root_locus.tsv",
-    log:
-        "{root}/logs/aircraft_root_locus.log",
     script:
         "../scripts/root_locus.py"
 
@@ -94,17 +94,17 @@ rule aircraft_modified_pole_zero:
         history="{root}/data/fig10_aircraft_history.csv",
     output:
         "{root}/data/fig12_poles_zeros.csv",
+    log:
+        "{root}/logs/aircraft_modified_pole_zero.log",
+    benchmark:
+        "{root}/benchmarks/aircraft_modified_pole_zero.tsv"
+    conda:
+        ENV
     params:
         grid=cfg("tailoring", "pole_zero_aircraft"),
         run=cfg("tailoring", "aircraft"),
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
-    conda:
-        ENV
-    benchmark:
-        "{root}/benchmarks/aircraft_modified_pole_zero.tsv",
-    log:
-        "{root}/logs/aircraft_modified_pole_zero.log",
     script:
         "../scripts/pole_zero.py"

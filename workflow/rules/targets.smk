@@ -19,9 +19,16 @@ def study_data(root):
     """Every data file a study's figures need (the paper's tree: all of DATA_FILES)."""
     figures = {Path(path).stem.split("_")[0] for path in study_figures(root)}
     figures |= {other for fig in figures for other in DATA_READ_FROM.get(fig, [])}
-    names = [name for name in DATA_FILES if name.split("_")[0] in figures or root == PAPER_ROOT]
-    return [f"{root}/data/{name}".format(udes=udes) for name in names
-            for udes in (closed_loop_udes(root) if "{udes}" in name else [None])]
+    names = [
+        name
+        for name in DATA_FILES
+        if name.split("_")[0] in figures or root == PAPER_ROOT
+    ]
+    return [
+        f"{root}/data/{name}".format(udes=udes)
+        for name in names
+        for udes in (closed_loop_udes(root) if "{udes}" in name else [None])
+    ]
 
 
 # The paper's data files: what `verify` compares with the committed references
@@ -34,7 +41,9 @@ REPORT = "results/report/report.html"
 # Every data file is a target too: Snakemake rebuilds a missing intermediate file only when a job
 # downstream of it must run anyway (snakemake/snakemake#1978), so a deleted data file, or the
 # output of a job killed mid-run, would otherwise stay missing behind up-to-date figures.
-DEFAULT_TARGETS = [path for root in STUDIES for path in study_figures(root) + study_data(root)] + [
+DEFAULT_TARGETS = [
+    path for root in STUDIES for path in study_figures(root) + study_data(root)
+] + [
     "results/figures/assumption_sweep.png",
     "results/figures/assumption_sweep.pdf",
     REPORT,

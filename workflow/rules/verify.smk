@@ -14,7 +14,11 @@ from pathlib import Path as _Path
 REFERENCE_DIR = "results/reference"
 REFERENCE_TOLERANCES = f"{REFERENCE_DIR}/tolerances.csv"
 REFERENCE_DATA = sorted(str(p) for p in _Path(REFERENCE_DIR, "data").rglob("*.csv"))
-VERIFY_REPORT = {"report": "results/verify/report.txt", "report_csv": "results/verify/report.csv"}
+VERIFY_REPORT = {
+    "report": "results/verify/report.txt",
+    "report_csv": "results/verify/report.csv",
+}
+
 
 # The verdict is for the person who asked: on a cluster too, run it here so it prints here.
 localrules:
@@ -30,18 +34,18 @@ rule verify_data:
     output:
         **VERIFY_REPORT,
         declared="results/verify/declared.txt",
+    log:
+        "results/logs/verify_data.log",
+    benchmark:
+        "results/benchmarks/verify_data.tsv"
+    conda:
+        ENV
     params:
         # the interpreter running Snakemake (jobs find aeroservo through PYTHONPATH, common.smk)
         python=sys.executable,
         # the folders, from the files (Snakemake's lint: no hard-coded path prefixes)
         data=lambda w, input: os.path.dirname(input.data[0]),
         reference=lambda w, input: os.path.dirname(input.tolerances),
-    conda:
-        ENV
-    log:
-        "results/logs/verify_data.log",
-    benchmark:
-        "results/benchmarks/verify_data.tsv"
     shell:
         "{params.python:q} -m aeroservo.cli verify --never-fail --data {params.data:q} --reference {params.reference:q}"
         " --tolerances {input.tolerances:q} --report {output.report:q} --report-csv {output.report_csv:q}"
@@ -55,14 +59,14 @@ rule verify:
         REFERENCE_DATA,
         data=DATA_TARGETS,
         tolerances=REFERENCE_TOLERANCES,
+    log:
+        "results/logs/verify.log",
+    conda:
+        ENV
     params:
         python=sys.executable,
         data=lambda w, input: os.path.dirname(input.data[0]),
         reference=lambda w, input: os.path.dirname(input.tolerances),
-    conda:
-        ENV
-    log:
-        "results/logs/verify.log",
     shell:
         "{params.python:q} -m aeroservo.cli verify --data {params.data:q} --reference {params.reference:q}"
         " --tolerances {input.tolerances:q} {input.data:q} 2>&1 | tee {log:q}"
