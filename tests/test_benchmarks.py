@@ -20,10 +20,13 @@ def _rule_blocks(text):
 def test_every_rule_writes_a_benchmark_named_after_it(smk):
     blocks = _rule_blocks((RULES / smk).read_text())
     for name, body in blocks:
+        if not re.search(r"\n    (script|shell|run):", body):
+            continue  # a target: it runs no job
         found = re.search(r"\n    benchmark:\n        \"([^\"]+)\"", body)
         assert found, f"{smk}: rule {name} has no benchmark:"
         path = found.group(1)
-        assert re.fullmatch(rf"(\{{root\}}|results)/benchmarks/{name}(_.+)?\.tsv", path), (smk, name, path)
+        # the search keeps its own tree, results/search/
+        assert re.fullmatch(rf"(\{{root\}}|results|results/search)/benchmarks/{name}(_.+)?\.tsv", path), (smk, name, path)
 
 
 def test_each_study_figure_job_writes_a_benchmark_named_after_it():

@@ -27,7 +27,7 @@ rule search_candidates:
     log:
         f"{SEARCH}/logs/{{stage}}_candidates.log",
     benchmark:
-        f"{SEARCH}/benchmarks/{{stage}}_candidates.tsv"
+        "results/search/benchmarks/search_candidates_{stage}.tsv"
     conda:
         ENV
     params:
@@ -56,7 +56,7 @@ rule search_chunk:
     log:
         f"{SEARCH}/logs/{{stage}}_{{i}}of{{n}}.log",
     benchmark:
-        f"{SEARCH}/benchmarks/{{stage}}_{{i}}of{{n}}.tsv"
+        "results/search/benchmarks/search_chunk_{stage}_{i}of{n}.tsv"
     conda:
         ENV
     threads: 1
@@ -78,7 +78,7 @@ rule search_gather:
     log:
         f"{SEARCH}/logs/{{stage}}_gather.log",
     benchmark:
-        f"{SEARCH}/benchmarks/{{stage}}_gather.tsv"
+        "results/search/benchmarks/search_gather_{stage}.tsv"
     conda:
         ENV
     script:
@@ -97,7 +97,7 @@ rule search_outputs:
     log:
         f"{SEARCH}/logs/search_outputs.log",
     benchmark:
-        f"{SEARCH}/benchmarks/search_outputs.tsv"
+        "results/search/benchmarks/search_outputs.tsv"
     conda:
         ENV
     params:
@@ -121,7 +121,7 @@ rule search_figures:
     log:
         f"{SEARCH}/logs/search_figures.log",
     benchmark:
-        f"{SEARCH}/benchmarks/search_figures.tsv"
+        "results/search/benchmarks/search_figures.tsv"
     conda:
         ENV
     params:
@@ -135,25 +135,3 @@ rule reconstruction_search:
     input:
         rules.search_outputs.output,
         rules.search_figures.output,
-
-
-rule verify_search:
-    """Target: the rebuilt search summary against results/reference/search/summary.csv (tolerances.csv)."""
-    input:
-        script_inputs("verify"),
-        "workflow/scripts/verify_references.py",
-        rebuilt=f"{SEARCH}/summary.csv",
-        reference="results/reference/search/summary.csv",
-        tolerances="results/reference/tolerances.csv",
-    output:
-        f"{SEARCH}/verify.txt",
-    log:
-        f"{SEARCH}/logs/verify_search.log",
-    benchmark:
-        f"{SEARCH}/benchmarks/verify_search.tsv"
-    conda:
-        ENV
-    params:
-        file="search/summary.csv",  # its name in tolerances.csv
-    script:
-        "../scripts/search_verify.py"

@@ -23,6 +23,7 @@ VERIFY_REPORT = {
 # The verdict is for the person who asked: on a cluster too, run it here so it prints here.
 localrules:
     verify,
+    verify_search,
 
 
 rule verify_data:
@@ -70,3 +71,21 @@ rule verify:
     shell:
         "{params.python:q} -m aeroservo.cli verify --data {params.data:q} --reference {params.reference:q}"
         " --tolerances {input.tolerances:q} {input.data:q} 2>&1 | tee {log:q}"
+
+
+rule verify_search:
+    """Target: the rebuilt search summary against results/reference/search/summary.csv, as it is on
+    disk now (no output and no benchmark, so it always runs; see rule verify)."""
+    input:
+        script_inputs("verify", "cli"),
+        rebuilt="results/search/summary.csv",
+        reference="results/reference/search/summary.csv",
+        tolerances="results/reference/tolerances.csv",
+    log:
+        "results/search/logs/verify_search.log",
+    conda:
+        ENV
+    params:
+        file="search/summary.csv",  # its name in tolerances.csv
+    script:
+        "../scripts/search_verify.py"

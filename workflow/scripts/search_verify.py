@@ -1,17 +1,19 @@
-"""Adapter of the target ``verify_search``: the rebuilt search summary against its committed reference."""
+"""Adapter of the target ``verify_search``: the rebuilt search summary against its committed reference,
+compared as it is on disk now (the same comparison and tolerance table as ``aeroservo verify``)."""
 import sys
+from pathlib import Path
 
 import adapter
-from verify_references import read_csv_table, verify
+from aeroservo import verify
+from aeroservo.cli import format_report, read_table, read_tolerances
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 inp = snakemake.input  # noqa: F821
-report = verify.compare_table(snakemake.params.file, read_csv_table(inp.rebuilt), read_csv_table(inp.reference),  # noqa: F821
-                              read_csv_table(inp.tolerances))
-text = verify.format_report(report)
-adapter.write_text(text, snakemake.output[0])  # noqa: F821
+report = verify.compare_table(snakemake.params.file, read_table(Path(inp.rebuilt)),  # noqa: F821
+                              read_table(Path(inp.reference)), read_tolerances(Path(inp.tolerances)))
+text = format_report(report)
+log.info("\n%s", text)
 print(text, end="", flush=True)
 if not verify.report_passed(report):
-    log.error("search summary differs from its reference")
-    print(f"verify_search: FAILED, see {snakemake.output[0]}", file=sys.stderr)  # noqa: F821
+    print("verify_search: FAILED: results/search/summary.csv differs from its reference", file=sys.stderr)
     sys.exit(1)
