@@ -180,6 +180,111 @@ def schematic_geometry(aircraft: Aircraft) -> pd.DataFrame:
     return pd.DataFrame(list(_stations(aircraft).items()), columns=["item", "x_from_pivot [semichords]"])
 
 
+def _draw_fuselage(ax, xt, bt) -> None:
+    """Fuselage (slender rigid beam) reaching past the tail, and the pivot with theta."""
+    x_beam_end = xt + 0.35 * bt
+    ax.add_patch(Rectangle((-0.55, -_BEAM_HALF), x_beam_end + 0.55, 2 * _BEAM_HALF, fc="0.55", ec=_INK,
+                           lw=0.9, zorder=3, gid="fuselage"))
+    tri = np.array([[0.0, 0.0], [-0.2, -0.34], [0.2, -0.34]])
+    ax.add_patch(Polygon(tri, closed=True, fc="white", ec=_INK, lw=1.0, zorder=2, gid="pivot"))
+    ax.plot([-0.32, 0.32], [-0.34, -0.34], color=_INK, lw=1.1, zorder=2)
+    for xh in np.linspace(-0.28, 0.32, 6):
+        ax.plot([xh, xh - 0.09], [-0.34, -0.43], color=_INK, lw=0.7, zorder=2)
+    ax.add_patch(Circle((0.0, 0.0), 0.055, fc="white", ec=_INK, lw=1.0, zorder=4))
+    _arc_arrow(ax, (0.0, 0.0), 0.42, 145.0, 35.0, label=r"$\theta$", label_deg=90.0, label_pad=0.15)
+    ax.text(-0.42, -0.28, "pivot", ha="right", va="center", fontsize=_FONT - 1, color=_INK)
+
+
+def _draw_free_stream(ax, xb, yw) -> None:
+    """Free-stream arrow U ahead of the wing."""
+    x_u = min(xb - 1.0 - 0.4, 2.3)  # ahead of the wing
+    ax.add_patch(FancyArrowPatch((x_u - 1.2, yw), (x_u, yw), arrowstyle="-|>,head_length=7,head_width=3",
+                                 color="0.45", lw=1.2, shrinkA=0, shrinkB=0))
+    ax.text(x_u - 0.6, yw + 0.1, r"$U$", ha="center", va="bottom", fontsize=_FONT + 1, color="0.3")
+
+
+def _draw_wing(ax, af, xb, yw, x_hinge) -> None:
+    """Wing main section up to the flap, the deflected flap, the chord line and beta."""
+    half_t_hinge = 2 * _naca_half_thickness((1 + af.c) / 2)  # at the hinge [semichords]
+    r_nose = max(half_t_hinge, 0.02)
+    gap = 0.018
+    main = _section(xb, 1.0, yw, x_to=x_hinge - r_nose - gap)
+    ax.add_patch(Polygon(main, closed=True, fc=_WING_FILL, ec=_INK, lw=1.1, zorder=5, gid="wing"))
+    aft = _section(xb, 1.0, yw, x_from=x_hinge, n=40)
+    n_half = len(aft) // 2
+    upper, lower = aft[:n_half], aft[n_half:]
+    nose_ang = np.linspace(np.pi / 2, 3 * np.pi / 2, 25)
+    nose = np.column_stack([x_hinge + r_nose * np.cos(nose_ang), yw + r_nose * np.sin(nose_ang)])
+    flap = np.vstack([nose, lower[::-1][1:], upper[::-1][1:]])  # nose top->bottom, lower to TE, upper back
+    flap = _rotate(flap, np.array([x_hinge, yw]), -_BETA_DRAW)
+    ax.add_patch(Polygon(flap, closed=True, fc=_FLAP_FILL, ec=_INK, lw=1.1, zorder=5, gid="flap"))
+    ax.add_patch(Circle((x_hinge, yw), 0.028, fc="white", ec=_INK, lw=0.8, zorder=8, gid="flap_hinge"))
+    # undeflected chord (reference for beta), leading to trailing edge
+    ax.plot([xb - 1.0, xb + 1.0], [yw, yw], color="0.4", lw=0.6, ls=(0, (6, 2, 1, 2)), zorder=6,
+            gid="wing_chord")
+    # beta: rotation sense of the flap about its hinge (trailing edge down)
+    flap_len = 1.0 - af.c
+    _arc_arrow(ax, (x_hinge, yw), flap_len + 0.14, 28.0, -34.0, label=r"$\beta$", label_deg=-3.0,
+               label_pad=0.17)
+    ax.annotate("flap hinge", xy=(x_hinge, yw - 0.03), xytext=(x_hinge + 0.15, yw - 0.62),
+                ha="left", va="center", fontsize=_FONT - 1, color=_INK, zorder=7,
+                arrowprops=dict(arrowstyle="-", color="0.3", lw=0.6, shrinkA=1, shrinkB=2))
+
+
+def _draw_springs(ax, x_sc, yw) -> None:
+    """Plunge and torsion springs at the shear centre, with the h and alpha_e arrows."""
+    y_carriage = yw - 0.42
+    zx, zy = _zigzag(x_sc, _BEAM_HALF, y_carriage, n_coils=4)
+    ax.plot(zx, zy, color=_INK, lw=1.0, zorder=4, gid="plunge_spring", solid_joinstyle="miter")
+    ax.plot([x_sc - 0.15, x_sc + 0.15], [y_carriage, y_carriage], color=_INK, lw=2.0, zorder=4,
+            solid_capstyle="butt")
+    r_coil, turns = 0.17, 1.6
+    # clock spring about the shear centre, its outer end at the bottom, leading to the carriage
+    sx, sy = _spiral((x_sc, yw), 0.05, r_coil, turns=turns, start=-np.pi / 2 - 2 * np.pi * turns)
+    ax.plot(np.concatenate([sx, [x_sc, x_sc]]), np.concatenate([sy, [yw - r_coil, y_carriage]]),
+            color=_INK, lw=0.95, zorder=7, gid="torsion_spring")
+    ax.add_patch(Circle((x_sc, yw), 0.035, fc=_INK, ec=_INK, zorder=8, gid="shear_centre"))
+    # degree-of-freedom arrows: h (down) beside the plunge spring, alpha_e (nose up) above
+    ax.add_patch(FancyArrowPatch((x_sc - 0.36, y_carriage + 0.05), (x_sc - 0.36, y_carriage - 0.5),
+                                 arrowstyle="-|>,head_length=5,head_width=2.6", color=_ACCENT, lw=1.3,
+                                 shrinkA=0, shrinkB=0, zorder=6))
+    ax.text(x_sc - 0.44, y_carriage - 0.22, r"$h$", ha="right", va="center", color=_ACCENT,
+            fontsize=_FONT + 2)
+    _arc_arrow(ax, (x_sc, yw), 0.5, 140.0, 40.0, label=r"$\alpha_e$", label_deg=90.0, label_pad=0.17)
+
+
+def _draw_centre_of_gravity(ax, x_cg, x_sc, yw) -> None:
+    """Centre-of-gravity symbol and the s.c./c.g. labels."""
+    _cg_symbol(ax, x_cg, yw, 0.06)
+    # labels with leader lines: s.c. below-left (clear of the h arrow), c.g. above on its own
+    # side of the shear centre, passing under the alpha_e arrow
+    ax.annotate("s.c.", xy=(x_sc, yw), xytext=(x_sc - 0.62, yw - 0.3), fontsize=_FONT - 1, color=_INK,
+                ha="right", va="center", zorder=7,
+                arrowprops=dict(arrowstyle="-", color="0.3", lw=0.6, shrinkA=1, shrinkB=2))
+    cg_aft = x_cg >= x_sc
+    x_cg_txt = max(x_cg, x_sc + 0.2) + 0.62 if cg_aft else min(x_cg, x_sc - 0.2) - 0.62
+    ax.annotate("c.g.", xy=(x_cg, yw), xytext=(x_cg_txt, yw + 0.34), fontsize=_FONT - 1,
+                color=_INK, ha="left" if cg_aft else "right", va="center", zorder=7,
+                arrowprops=dict(arrowstyle="-", color="0.3", lw=0.6, shrinkA=1, shrinkB=4))
+
+
+def _draw_tail(ax, xt, bt, yt, has_tail) -> None:
+    """Tail rigidly attached to the body, or its ghost (dashed) when ``has_tail`` is False."""
+    tail_style = dict(ls="-", alpha=1.0) if has_tail else dict(ls=(0, (4, 2.5)), alpha=0.55)
+    tail_ec = _INK if has_tail else "0.45"
+    tail_fc = _TAIL_FILL if has_tail else "none"
+    strut = np.array([[xt - 0.45 * bt - 0.12, _BEAM_HALF], [xt, yt - 0.02], [xt + 0.45 * bt + 0.12, _BEAM_HALF]])
+    ax.add_patch(Polygon(strut, closed=False, fill=False, ec=tail_ec, lw=1.6 if has_tail else 1.0, zorder=3,
+                         gid="tail_strut", joinstyle="round", **tail_style))
+    ax.add_patch(Polygon(_section(xt, bt, yt), closed=True, fc=tail_fc, ec=tail_ec, lw=1.1, zorder=5,
+                         gid="tail", **tail_style))
+    ax.add_patch(Circle((xt, yt), 0.03, fc=tail_ec, ec="none", zorder=6, alpha=tail_style["alpha"]))
+    _dimension(ax, xt, xt + bt, yt + 0.3, r"$b_t$", ext_from=(yt + 0.05, yt + 0.02))
+    if not has_tail:
+        ax.text(xt, yt + 0.72, "no tail", ha="center", va="bottom", fontsize=_FONT, color="0.35",
+                style="italic")
+
+
 def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     """Draw Fig. 1 (the 4-DOF aeroservoelastic model) from ``aircraft``'s geometry.
 
@@ -212,98 +317,12 @@ def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     x_sc, x_cg, x_hinge = at["shear_centre"], at["centre_of_gravity"], at["flap_hinge"]
     yw, yt = _Y_WING, _Y_TAIL
 
-    # ---- fuselage (slender rigid beam) and pivot --------------------------------------------
-    x_beam_end = xt + 0.35 * bt
-    ax.add_patch(Rectangle((-0.55, -_BEAM_HALF), x_beam_end + 0.55, 2 * _BEAM_HALF, fc="0.55", ec=_INK,
-                           lw=0.9, zorder=3, gid="fuselage"))
-    tri = np.array([[0.0, 0.0], [-0.2, -0.34], [0.2, -0.34]])
-    ax.add_patch(Polygon(tri, closed=True, fc="white", ec=_INK, lw=1.0, zorder=2, gid="pivot"))
-    ax.plot([-0.32, 0.32], [-0.34, -0.34], color=_INK, lw=1.1, zorder=2)
-    for xh in np.linspace(-0.28, 0.32, 6):
-        ax.plot([xh, xh - 0.09], [-0.34, -0.43], color=_INK, lw=0.7, zorder=2)
-    ax.add_patch(Circle((0.0, 0.0), 0.055, fc="white", ec=_INK, lw=1.0, zorder=4))
-    _arc_arrow(ax, (0.0, 0.0), 0.42, 145.0, 35.0, label=r"$\theta$", label_deg=90.0, label_pad=0.15)
-    ax.text(-0.42, -0.28, "pivot", ha="right", va="center", fontsize=_FONT - 1, color=_INK)
-
-    # ---- free stream ------------------------------------------------------------------------
-    x_u = min(xb - 1.0 - 0.4, 2.3)  # ahead of the wing
-    ax.add_patch(FancyArrowPatch((x_u - 1.2, yw), (x_u, yw), arrowstyle="-|>,head_length=7,head_width=3",
-                                 color="0.45", lw=1.2, shrinkA=0, shrinkB=0))
-    ax.text(x_u - 0.6, yw + 0.1, r"$U$", ha="center", va="bottom", fontsize=_FONT + 1, color="0.3")
-
-    # ---- wing: main section up to the flap, separate deflected flap -------------------------
-    half_t_hinge = 2 * _naca_half_thickness((1 + af.c) / 2)  # at the hinge [semichords]
-    r_nose = max(half_t_hinge, 0.02)
-    gap = 0.018
-    main = _section(xb, 1.0, yw, x_to=x_hinge - r_nose - gap)
-    ax.add_patch(Polygon(main, closed=True, fc=_WING_FILL, ec=_INK, lw=1.1, zorder=5, gid="wing"))
-    aft = _section(xb, 1.0, yw, x_from=x_hinge, n=40)
-    n_half = len(aft) // 2
-    upper, lower = aft[:n_half], aft[n_half:]
-    nose_ang = np.linspace(np.pi / 2, 3 * np.pi / 2, 25)
-    nose = np.column_stack([x_hinge + r_nose * np.cos(nose_ang), yw + r_nose * np.sin(nose_ang)])
-    flap = np.vstack([nose, lower[::-1][1:], upper[::-1][1:]])  # nose top->bottom, lower to TE, upper back
-    flap = _rotate(flap, np.array([x_hinge, yw]), -_BETA_DRAW)
-    ax.add_patch(Polygon(flap, closed=True, fc=_FLAP_FILL, ec=_INK, lw=1.1, zorder=5, gid="flap"))
-    ax.add_patch(Circle((x_hinge, yw), 0.028, fc="white", ec=_INK, lw=0.8, zorder=8, gid="flap_hinge"))
-    # undeflected chord (reference for beta), leading to trailing edge
-    ax.plot([xb - 1.0, xb + 1.0], [yw, yw], color="0.4", lw=0.6, ls=(0, (6, 2, 1, 2)), zorder=6,
-            gid="wing_chord")
-    # beta: rotation sense of the flap about its hinge (trailing edge down)
-    flap_len = 1.0 - af.c
-    _arc_arrow(ax, (x_hinge, yw), flap_len + 0.14, 28.0, -34.0, label=r"$\beta$", label_deg=-3.0,
-               label_pad=0.17)
-    ax.annotate("flap hinge", xy=(x_hinge, yw - 0.03), xytext=(x_hinge + 0.15, yw - 0.62),
-                ha="left", va="center", fontsize=_FONT - 1, color=_INK, zorder=7,
-                arrowprops=dict(arrowstyle="-", color="0.3", lw=0.6, shrinkA=1, shrinkB=2))
-
-    # ---- springs at the shear centre --------------------------------------------------------
-    y_carriage = yw - 0.42
-    zx, zy = _zigzag(x_sc, _BEAM_HALF, y_carriage, n_coils=4)
-    ax.plot(zx, zy, color=_INK, lw=1.0, zorder=4, gid="plunge_spring", solid_joinstyle="miter")
-    ax.plot([x_sc - 0.15, x_sc + 0.15], [y_carriage, y_carriage], color=_INK, lw=2.0, zorder=4,
-            solid_capstyle="butt")
-    r_coil, turns = 0.17, 1.6
-    # clock spring about the shear centre, its outer end at the bottom, leading to the carriage
-    sx, sy = _spiral((x_sc, yw), 0.05, r_coil, turns=turns, start=-np.pi / 2 - 2 * np.pi * turns)
-    ax.plot(np.concatenate([sx, [x_sc, x_sc]]), np.concatenate([sy, [yw - r_coil, y_carriage]]),
-            color=_INK, lw=0.95, zorder=7, gid="torsion_spring")
-    ax.add_patch(Circle((x_sc, yw), 0.035, fc=_INK, ec=_INK, zorder=8, gid="shear_centre"))
-    # degree-of-freedom arrows: h (down) beside the plunge spring, alpha_e (nose up) above
-    ax.add_patch(FancyArrowPatch((x_sc - 0.36, y_carriage + 0.05), (x_sc - 0.36, y_carriage - 0.5),
-                                 arrowstyle="-|>,head_length=5,head_width=2.6", color=_ACCENT, lw=1.3,
-                                 shrinkA=0, shrinkB=0, zorder=6))
-    ax.text(x_sc - 0.44, y_carriage - 0.22, r"$h$", ha="right", va="center", color=_ACCENT,
-            fontsize=_FONT + 2)
-    _arc_arrow(ax, (x_sc, yw), 0.5, 140.0, 40.0, label=r"$\alpha_e$", label_deg=90.0, label_pad=0.17)
-
-    # ---- centre of gravity ------------------------------------------------------------------
-    _cg_symbol(ax, x_cg, yw, 0.06)
-    # labels with leader lines: s.c. below-left (clear of the h arrow), c.g. above on its own
-    # side of the shear centre, passing under the alpha_e arrow
-    ax.annotate("s.c.", xy=(x_sc, yw), xytext=(x_sc - 0.62, yw - 0.3), fontsize=_FONT - 1, color=_INK,
-                ha="right", va="center", zorder=7,
-                arrowprops=dict(arrowstyle="-", color="0.3", lw=0.6, shrinkA=1, shrinkB=2))
-    cg_aft = x_cg >= x_sc
-    x_cg_txt = max(x_cg, x_sc + 0.2) + 0.62 if cg_aft else min(x_cg, x_sc - 0.2) - 0.62
-    ax.annotate("c.g.", xy=(x_cg, yw), xytext=(x_cg_txt, yw + 0.34), fontsize=_FONT - 1,
-                color=_INK, ha="left" if cg_aft else "right", va="center", zorder=7,
-                arrowprops=dict(arrowstyle="-", color="0.3", lw=0.6, shrinkA=1, shrinkB=4))
-
-    # ---- tail (rigidly attached) or its ghost -----------------------------------------------
-    tail_style = dict(ls="-", alpha=1.0) if has_tail else dict(ls=(0, (4, 2.5)), alpha=0.55)
-    tail_ec = _INK if has_tail else "0.45"
-    tail_fc = _TAIL_FILL if has_tail else "none"
-    strut = np.array([[xt - 0.45 * bt - 0.12, _BEAM_HALF], [xt, yt - 0.02], [xt + 0.45 * bt + 0.12, _BEAM_HALF]])
-    ax.add_patch(Polygon(strut, closed=False, fill=False, ec=tail_ec, lw=1.6 if has_tail else 1.0, zorder=3,
-                         gid="tail_strut", joinstyle="round", **tail_style))
-    ax.add_patch(Polygon(_section(xt, bt, yt), closed=True, fc=tail_fc, ec=tail_ec, lw=1.1, zorder=5,
-                         gid="tail", **tail_style))
-    ax.add_patch(Circle((xt, yt), 0.03, fc=tail_ec, ec="none", zorder=6, alpha=tail_style["alpha"]))
-    _dimension(ax, xt, xt + bt, yt + 0.3, r"$b_t$", ext_from=(yt + 0.05, yt + 0.02))
-    if not has_tail:
-        ax.text(xt, yt + 0.72, "no tail", ha="center", va="bottom", fontsize=_FONT, color="0.35",
-                style="italic")
+    _draw_fuselage(ax, xt, bt)
+    _draw_free_stream(ax, xb, yw)
+    _draw_wing(ax, af, xb, yw, x_hinge)
+    _draw_springs(ax, x_sc, yw)
+    _draw_centre_of_gravity(ax, x_cg, x_sc, yw)
+    _draw_tail(ax, xt, bt, yt, has_tail)
 
     # ---- dimensions from the pivot ----------------------------------------------------------
     _dimension(ax, 0.0, xb, _Y_DIM_WING, r"$\bar{x}$", ext_from=(-0.48, yw - 0.03))
