@@ -109,25 +109,11 @@ class _Surface:
     coordinate_names: tuple[str, ...]
 
 
-def _assemble(
-    mass: np.ndarray,
-    stiffness: np.ndarray,
-    coordinate_names: tuple[str, ...],
-    flap_index: int,
-    surfaces: list[_Surface],
-    mu: float,
-    omega_h: float,
-    omega_beta: float,
-    actuator_damping: float,
-    lag_realisation: str,
-) -> PolynomialStateSpace:
-    """Build A0, A1, A2, B, C from structure and surfaces (see the module docstring).
+def _surface_terms(mass, stiffness, surfaces, mu, omega_h, lag_realisation, nq, dtype):
+    """Structural plus aerodynamic terms by power of U, and the lag-state blocks of all surfaces.
 
-    Written without float() casts on parameters so that a complex-step derivative with
-    respect to a structural parameter passes through exactly.
+    Returns ``(M, Kq, Dq, E_blocks, lag_rows, lag_names)`` as used by :func:`_assemble`.
     """
-    nq = len(coordinate_names)
-    dtype = np.result_type(mass, stiffness, *[s.T for s in surfaces], float)
     # Second-order terms by power p of U: M q'' = sum_p U^p (-Kp q - Dp q' + Ep lag)
     M = np.array(mass, dtype=dtype)
     Kq = [np.array(stiffness, dtype=dtype), np.zeros((nq, nq), dtype), np.zeros((nq, nq), dtype)]
@@ -181,6 +167,30 @@ def _assemble(
                     "Ll": [None, -bi * w_per_U * np.eye(n_xi), None],
                 })
                 lag_names.extend(f"lag_{s.name}_{i + 1}_{nm}" for nm in s.coordinate_names)
+    return M, Kq, Dq, E_blocks, lag_rows, lag_names
+
+
+def _assemble(
+    mass: np.ndarray,
+    stiffness: np.ndarray,
+    coordinate_names: tuple[str, ...],
+    flap_index: int,
+    surfaces: list[_Surface],
+    mu: float,
+    omega_h: float,
+    omega_beta: float,
+    actuator_damping: float,
+    lag_realisation: str,
+) -> PolynomialStateSpace:
+    """Build A0, A1, A2, B, C from structure and surfaces (see the module docstring).
+
+    Written without float() casts on parameters so that a complex-step derivative with
+    respect to a structural parameter passes through exactly.
+    """
+    nq = len(coordinate_names)
+    dtype = np.result_type(mass, stiffness, *[s.T for s in surfaces], float)
+    M, Kq, Dq, E_blocks, lag_rows, lag_names = _surface_terms(
+        mass, stiffness, surfaces, mu, omega_h, lag_realisation, nq, dtype)
 
     sizes = [blk[0].shape[1] for blk in E_blocks]
     n_lag = int(sum(sizes))
