@@ -117,7 +117,9 @@ class CostGrid:
     Attributes
     ----------
     a_e : ndarray, shape (M,)
+        Shear-centre positions of the grid [semichords from mid-chord].
     U_des : ndarray, shape (K,)
+        Design airspeeds ``U/(b omega_h)`` of the grid [-].
     J : ndarray, shape (M, K)
         ``X0ᵀ P X0`` [-], NaN where the synthesis failed.
     status : ndarray of str, shape (M, K)
@@ -147,7 +149,7 @@ def output_weights(model, Q=None) -> np.ndarray:
     Q : None, mapping, 1-D or 2-D array_like
         None: identity (the paper's choice). A mapping ``{output name: weight}`` changes
         those diagonal entries and leaves the rest at 1 (e.g. ``{"theta": Q_theta}``).
-        A 1-D array is the diagonal; a 2-D array is used as it is.
+        A 1-D array is the diagonal; a 2-D array is used as it is [1/output unit**2].
     """
     names = _output_names(check_model(model))
     if Q is None:

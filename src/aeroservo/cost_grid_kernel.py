@@ -44,9 +44,9 @@ class RiccatiBatchSolution:
     Attributes
     ----------
     G : ndarray, shape (N, m, n)
-        Gains of ``u = G x``; NaN rows where the solve failed.
+        Gains of ``u = G x`` [rad per state unit]; NaN rows where the solve failed.
     P : ndarray, shape (N, n, n)
-        Riccati solutions; NaN where the solve failed.
+        Riccati solutions [cost per state unit squared]; NaN where the solve failed.
     status : ndarray of str, shape (N,)
         Entries of :data:`aeroservo.lqr_status.LQR_STATUSES`.  Points solved by the batched fast
         path report ``"ok"``; the others report the status of their
@@ -200,11 +200,11 @@ def solve_riccati_batch(A_stack, B, C, Q, R, *, rtol=1e-8, pbh_tol=1e-8, stab_rt
     A_stack : array_like, shape (N, n, n)
         State matrices [1/s].
     B : array_like, shape (n, m), (n,) or (N, n, m)
-        Input matrix, shared or one per point.
+        Input matrix, shared or one per point [state units per time unit per rad].
     C, Q, R
         As in :func:`aeroservo.riccati.solve_riccati`, shared by all points.
     rtol, pbh_tol, stab_rtol : float, optional
-        As in :func:`aeroservo.riccati.solve_riccati`.
+        Relative tolerances [-], as in :func:`aeroservo.riccati.solve_riccati`.
 
     Returns
     -------
@@ -325,7 +325,7 @@ def cost_grid_from_coefficients(
     A0_stack, A1_stack, A2_stack : array_like, shape (M, n, n)
         Polynomial coefficients of ``A(U)`` per design [1/time unit; the caller's time].
     B_stack : array_like, shape (M, n, m) or (n, m)
-        Input matrix per design (or shared).
+        Input matrix per design (or shared) [state units per time unit per rad].
     C, Q, R
         As in :func:`aeroservo.riccati.solve_riccati`, shared by all points.
     U_values : array_like, shape (K,)
@@ -341,7 +341,7 @@ def cost_grid_from_coefficients(
         ``os.environ`` while the pool runs, which the children inherit before
         they import numpy.  The results are bitwise identical for any ``workers``.
     rtol, pbh_tol, stab_rtol : float, optional
-        As in :func:`aeroservo.riccati.solve_riccati`.
+        Relative tolerances [-], as in :func:`aeroservo.riccati.solve_riccati`.
     max_batch_points : int, optional
         Speeds of one design handed to one batched solve (bounds the memory:
         about 20 kB per point for ``n = 12``). Each design row is solved on

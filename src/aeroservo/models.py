@@ -64,7 +64,7 @@ class PolynomialStateSpace:
         Input matrix for the commanded flap angle [1/s**2 per rad in the rate rows].
     C : ndarray, shape (ny, n)
         Selects every non-aerodynamic state (the paper's C: identity with the
-        aerodynamic lag states removed).
+        aerodynamic lag states removed) [-].
     state_names, output_names : tuple of str
     """
 

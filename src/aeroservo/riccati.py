@@ -329,9 +329,9 @@ def solve_riccati(A, B, C, Q, R, *, rtol=1e-8, pbh_tol=1e-8, stab_rtol=1e-10) ->
     C : array_like, shape (ny, n)
         Weighted-output matrix [output units / state units].
     Q : array_like, shape (ny, ny)
-        Symmetric positive semi-definite output weight.
+        Symmetric positive semi-definite output weight [1/output unit**2].
     R : float or array_like, shape (m, m)
-        Positive (definite) input weight.
+        Positive (definite) input weight [1/input unit**2].
     rtol : float, optional
         Accepted normalised Riccati residual [-].
     pbh_tol : float, optional
@@ -420,7 +420,7 @@ def pbh_uncontrollable_modes(A, B, tol=1e-8):
     A : array_like, shape (n, n)
         State matrix [1/s].
     B : array_like, shape (n, m) or (n,)
-        Input matrix.
+        Input matrix [state units per time unit per input unit].
     tol : float, optional
         Relative tolerance [-].
 

@@ -154,11 +154,11 @@ class LawSensitivity:
         Exact derivatives of the polynomial coefficients and of ``B`` (zero for control
         parameters) [per parameter unit].
     G : ndarray, shape (1, n)
-        Gain on the model's (seconds) states; NaN if the synthesis failed.
+        Gain on the model's (seconds) states [rad per state unit]; NaN if the synthesis failed.
     dG : dict of str to ndarray, shape (1, n)
         ``dG/dp`` on the model's states.
     P : ndarray, shape (n, n)
-        Riccati solution in the weighting's coordinates.
+        Riccati solution in the weighting's coordinates [cost per state unit squared].
     dP : dict of str to ndarray
         ``dP/dp`` from the Lyapunov equation (Eq. 23), weighting coordinates.
     lqr_status, lqr_message : str
@@ -377,12 +377,12 @@ def ks_sensitivity(A_plus, dA_plus: Mapping, rho: float = 1.0, scale: float = 1.
     rho : float
         KS parameter (> 0) [time unit].
     scale : float
-        Divide eigenvalues (and derivatives) by this before forming the index: 1 for
+        Divide eigenvalues (and derivatives) by this [1/s] before forming the index: 1 for
         1/s, ``omega_h`` for time ``omega_h t``.
     U : float
-        Airspeed, recorded in the result only.
+        Airspeed ``U/(b omega_h)`` [-], recorded in the result only.
     condition_limit, separation_rtol, weight_floor : float
-        See :data:`CONDITION_LIMIT`, :data:`SEPARATION_RTOL`, :data:`WEIGHT_FLOOR`.
+        Dimensionless thresholds [-]; see :data:`CONDITION_LIMIT`, :data:`SEPARATION_RTOL`, :data:`WEIGHT_FLOOR`.
 
     Returns
     -------
@@ -446,7 +446,7 @@ def evaluate_index(law: LawSensitivity, U: float, *, rho: float = 1.0, time_unit
     U : float
         Analysed airspeed ``U/(b omega_h)`` [-], >= 0.
     rho : float
-        KS parameter of Eq. 15, > 0.
+        KS parameter of Eq. 15 [-], > 0.
     time_unit : {"seconds", "omega_h"}
         Unit of the eigenvalues in the index: 1/s, or divided by ``omega_h``.
     """
@@ -491,7 +491,7 @@ def index_and_gradient(model, design: Mapping, U: float, *, Q=None, R: float = 1
     R : float
         Control weight [-].
     weighting : {"omega_h", "seconds"} or float
-        Units in which Q and R are read.
+        Units in which Q and R are read: a name or omega_ref [rad/s].
     time_unit : {"seconds", "omega_h"}
         Eigenvalues in 1/s, or divided by ``omega_h``.
     rho : float

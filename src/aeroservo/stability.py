@@ -73,6 +73,7 @@ class StabilityBoundaries:
     crossings : tuple of Crossing
         Sorted by airspeed.
     U_max : float
+        Upper end of the airspeed range ``U/(b omega_h)`` [-].
     unstable_at_start : int
         Number of eigenvalues with positive real part just above U = 0 (non-zero when a
         fixed feedback gain destabilises the slow end of the range).
@@ -210,7 +211,8 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
         below the count's rounding tolerance, and ``consistent`` turns False: it is never
         True on crossings the count does not confirm.
     gain : ndarray of shape (1, n), optional
-        Fixed state feedback ``u = G x`` (closed loop ``A(U) + B G``); open loop if None.
+        Fixed state feedback ``u = G x`` [rad per state unit] (closed loop ``A(U) + B G``); open
+        loop if None.
     sweep_points : int
         Points of the independent unstable-count sweep used as a cross-check.
 
@@ -293,7 +295,7 @@ def stability_index(eigenvalues, rho: float = 1.0) -> float:
     eigenvalues : array_like of complex
         System eigenvalues, in the time unit chosen for the index [1/s].
     rho : float
-        Scaling parameter (> 0); the paper uses 1.
+        Scaling parameter [-] (> 0); the paper uses 1.
     """
     if not rho > 0:
         raise ValueError(f"invalid rho = {rho!r}: must be > 0")
@@ -315,7 +317,7 @@ def boundaries_table(models, labels, U_max: float, gains=None, *, sweep_points: 
     U_max : float
         Upper end of the airspeed range [-].
     gains : sequence of ndarray or None, optional
-        Fixed feedback gain per model (closed loop); open loop if None.
+        Fixed feedback gain per model [rad per state unit] (closed loop); open loop if None.
     sweep_points : int
         Points of each model's cross-checking sweep (:func:`stability_boundaries`).
 

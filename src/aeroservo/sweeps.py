@@ -98,7 +98,7 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
     U_des, U_max : float
         Design speed of the envelope and the top of the speed range [-].
     tail_ratio : float
-        Tail size for the aircraft-with-tail flutter speed (moves with the tail assumptions).
+        Tail size ``b_t/b`` [-] for the aircraft-with-tail flutter speed (moves with the tail assumptions).
 
     Returns
     -------

@@ -157,16 +157,17 @@ class LPResult:
     Attributes
     ----------
     dp : ndarray
-        Parameter changes (zero for frozen parameters).
+        Parameter changes [units of each design parameter] (zero for frozen parameters).
     status : str
         ``"optimal"``, ``"infeasible->min_violation"`` (with the violation in ``message``),
         ``"no_free_parameters"`` or ``"failed"``.
     predicted : float
-        Linearised change of the objective ``c . dp``.
+        Linearised change of the objective ``c . dp`` [index units].
     active : tuple of str
         Active bounds, move limits and constraints.
     max_violation : float
-        Largest linearised constraint violation after the step (0 when feasible).
+        Largest linearised constraint violation after the step [index units] (0 when
+        feasible).
     message : str
     """
 
@@ -532,16 +533,16 @@ def solve_design_lp(values, gradient_k, constraints, bounds, move_limits, free, 
     Parameters
     ----------
     values : array_like, shape (m,)
-        Current parameter values p.
+        Current parameter values p [units of each design parameter].
     gradient_k : array_like, shape (m,)
-        Objective gradient dF_sk/dp.
+        Objective gradient dF_sk/dp [index units per parameter unit].
     constraints : sequence of (value, gradient)
         Linearised constraints ``value + gradient . dp <= 0`` (any margin already folded into
         ``value``).
     bounds : sequence of (lo, hi)
         Side constraints on ``p + dp``.
     move_limits : array_like, shape (m,)
-        ``|dp_i| <= move_i``.
+        ``|dp_i| <= move_i`` [units of each design parameter].
     free : array_like of bool, shape (m,)
         Frozen parameters get ``dp_i = 0``.
     names, constraint_labels : sequence of str, optional

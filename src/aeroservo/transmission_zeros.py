@@ -53,7 +53,7 @@ class ChannelZeros:
         either absurdly large or in excess of the ``n - r`` finite zeros a
         SISO system of relative degree ``r`` has).
     dropped : ndarray of complex
-        The rejected values, for inspection.
+        The rejected values [1/s], for inspection.
     n_removed_states : int
         States removed by the reduction to the controllable and observable
         part (0 when ``minimal=False``).
@@ -195,11 +195,11 @@ def siso_zeros(A, b, c, d=0.0, *, minimal=True, verify_tol=1e-2, match_rtol=1e-4
     A : array_like, shape (n, n)
         State matrix [1/s].
     b : array_like, shape (n,) or (n, 1)
-        Input vector.
+        Input vector [state units per second per input unit].
     c : array_like, shape (n,) or (1, n)
-        Output vector.
+        Output vector [output units per state unit].
     d : float, optional
-        Feedthrough.
+        Feedthrough [output units per input unit].
     minimal : bool, optional
         First reduce to the controllable and observable part, so that
         decoupling zeros (uncontrollable or unobservable modes, which the
