@@ -21,7 +21,15 @@ WAGNER_APPROXIMATIONS = {"jones": JONES_WAGNER}
 
 
 def assumption_values(assumptions: Mapping, target: str) -> dict:
-    """The ``{field: value}`` of every assumption whose field is ``<target>.<field>``."""
+    """The ``{field: value}`` of every assumption whose field is ``<target>.<field>``.
+
+    Parameters
+    ----------
+    assumptions : mapping
+        The ``assumptions`` config section.
+    target : str
+        Model name the fields belong to (e.g. ``"airfoil"``).
+    """
     out = {}
     for entry in assumptions.values():
         field = entry.get("field")
@@ -39,6 +47,11 @@ def assumption_values(assumptions: Mapping, target: str) -> dict:
 def check_assumption_ranges(assumptions: Mapping) -> None:
     """Check the ``range`` of every numeric assumption: ``min < max`` and a numeric ``value``
     inside it (a named value, e.g. ``lqr_weighting = "omega_h"``, is not checked).
+
+    Parameters
+    ----------
+    assumptions : mapping
+        The ``assumptions`` config section.
 
     Raises
     ------
@@ -61,13 +74,28 @@ def airfoil_from_config(airfoil: Mapping, assumptions: Mapping, **overrides) -> 
     """An :class:`Airfoil` from the ``airfoil`` and ``assumptions`` config sections.
 
     ``overrides`` (e.g. ``a_e=-0.2``) take precedence over both.
+
+    Parameters
+    ----------
+    airfoil, assumptions : mapping
+        The ``airfoil`` and ``assumptions`` config sections.
+    **overrides
+        Airfoil fields taking precedence over both (e.g. ``a_e=-0.2``).
     """
     fields = {**dict(airfoil), **assumption_values(assumptions, "airfoil"), **overrides}
     return Airfoil(**fields)
 
 
 def aircraft_from_config(airfoil: Mapping, aircraft: Mapping, assumptions: Mapping, **overrides) -> Aircraft:
-    """An :class:`Aircraft` from the config sections; airfoil fields in ``overrides`` go to the wing."""
+    """An :class:`Aircraft` from the config sections; airfoil fields in ``overrides`` go to the wing.
+
+    Parameters
+    ----------
+    airfoil, aircraft, assumptions : mapping
+        The ``airfoil``, ``aircraft`` and ``assumptions`` config sections.
+    **overrides
+        Aircraft or airfoil fields taking precedence over the config (e.g. ``x_bar=1.5``).
+    """
     wing_keys = {k: v for k, v in overrides.items() if k in Airfoil.__dataclass_fields__}
     body_keys = {k: v for k, v in overrides.items() if k not in wing_keys}
     fields = {**dict(aircraft), **assumption_values(assumptions, "aircraft"), **body_keys}
@@ -123,6 +151,13 @@ def output_weight_overrides(control: Mapping, assumptions: Mapping, model) -> di
     ``control.Q`` (the entries naming ``model``'s outputs, :func:`entries_for`), with beta and
     beta_dot weighted 0 when the ``flap_states_weighted`` assumption is false (an entry absent
     from ``assumptions`` means weighted).
+
+    Parameters
+    ----------
+    control, assumptions : mapping
+        The ``control`` and ``assumptions`` config sections.
+    model : Airfoil or Aircraft
+        The model whose outputs are weighted.
     """
     weights = dict(control["Q"])
     if not assumptions.get("flap_states_weighted", {}).get("value", True):
@@ -138,6 +173,13 @@ def control_settings(control: Mapping, assumptions: Mapping, model) -> dict:
     ``theta``, so ``Q: {theta: 2.0}`` weights the aircraft's body pitch only). ``weighting`` is the
     ``lqr_weighting`` assumption (a name or omega_ref [rad/s]); ``x0_rates`` the
     ``initial_rate_units`` one (default ``"weighting"`` when absent).
+
+    Parameters
+    ----------
+    control, assumptions : mapping
+        The ``control`` and ``assumptions`` config sections.
+    model : Airfoil or Aircraft
+        The model the settings are for.
     """
     return {"Q": output_weight_overrides(control, assumptions, model), "R": float(control["R"]),
             "X0": entries_for(model, control["X0"]), "weighting": assumptions["lqr_weighting"]["value"],
@@ -149,6 +191,15 @@ def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, mod
 
     ``Q`` and ``R`` come from ``control`` as in :func:`control_settings`; a ``Q_theta`` in the
     run's design replaces the ``theta`` weight of ``control.Q`` (:func:`aeroservo.control.design_law`).
+
+    Parameters
+    ----------
+    run : mapping
+        The ``tailoring.<run>`` config entry.
+    control, assumptions : mapping
+        The ``control`` and ``assumptions`` config sections.
+    model : Airfoil or Aircraft
+        The model being tailored.
     """
     law = control_settings(control, assumptions, model)
     return {**dict(run["settings"]), "weighting": law["weighting"],
@@ -158,12 +209,26 @@ def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, mod
 
 
 def final_design(history, parameters) -> dict:
-    """The last design of a tailoring history table (one row per cycle)."""
+    """The last design of a tailoring history table (one row per cycle).
+
+    Parameters
+    ----------
+    history : DataFrame
+        Tailoring history with a ``cycle`` column and one column per parameter.
+    parameters : sequence of str
+        Design parameter columns to return.
+    """
     last = history.sort_values("cycle").iloc[-1]
     return {name: float(last[name]) for name in parameters}
 
 
 def grid_values(spec: Mapping) -> np.ndarray:
     """``numpy.linspace`` from a config grid ``{start, stop, num}``, rounded to 12 digits so
-    grid values print exactly (e.g. -0.4, not -0.39999999999999997) [the spec's unit]."""
+    grid values print exactly (e.g. -0.4, not -0.39999999999999997) [the spec's unit].
+
+    Parameters
+    ----------
+    spec : mapping
+        ``{start, stop, num}`` of the grid [the spec's unit; ``num`` a count].
+    """
     return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)

@@ -150,6 +150,8 @@ def output_weights(model, Q=None) -> np.ndarray:
         None: identity (the paper's choice). A mapping ``{output name: weight}`` changes
         those diagonal entries and leaves the rest at 1 (e.g. ``{"theta": Q_theta}``).
         A 1-D array is the diagonal; a 2-D array is used as it is [1/output unit**2].
+    model : Airfoil or Aircraft
+        Supplies the output names.
     """
     names = _output_names(check_model(model))
     if Q is None:
@@ -214,6 +216,10 @@ def initial_state(model, X0: Mapping[str, float], *, x0_rates: str = "weighting"
         ``"weighting"``: X0 is given in the weighting's units already; ``"rad_per_s"``: its
         rates are in rad/s (1/s for ``h/b``) and are divided by omega_ref.
     weighting : see :func:`weighting_time_scale`
+    model : Airfoil or Aircraft
+        Supplies the state names.
+    X0 : mapping of str to float
+        Initial value of named states [state units: h/b -, angles rad, rates as ``x0_rates`` says].
     """
     names = check_model(model).coefficients().state_names
     unknown = sorted(set(X0) - set(names))
@@ -279,7 +285,15 @@ class WeightingTransform:
 
 def weighting_transform(model, weighting) -> WeightingTransform:
     """:class:`WeightingTransform` of ``model``'s states under ``weighting``
-    (:func:`weighting_time_scale`)."""
+    (:func:`weighting_time_scale`).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+        Supplies the states and ``time_scale`` [rad/s].
+    weighting : {"omega_h", "seconds"} or float
+        A name or omega_ref [rad/s] (:func:`weighting_time_scale`).
+    """
     w = weighting_time_scale(model, weighting)
     names = model.coefficients().state_names
     return WeightingTransform(np.array([1.0 / w if n.endswith("_dot") else 1.0 for n in names]), w)
@@ -343,6 +357,8 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str |
         Read as ``x0_rates`` says (:func:`initial_state`).
     workers : int
         Processes over the a_e axis (results identical to ``workers=1``).
+    Q, R, weighting, x0_rates
+        As in :func:`lqr_design`.
     """
     check_model(model)
     a_e = np.asarray(a_e, dtype=float)
@@ -358,6 +374,15 @@ def cost_grid(model, a_e, U_des, Q=None, R: float = 1.0, *, X0, weighting: str |
 
 def weighted_coefficients(model, a_e, weighting: str | float = "omega_h"):
     """Stacks of ``A0, A1, A2, B`` over shear-centre positions, in the weighting's coordinates.
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+        Base model.
+    a_e : array_like, shape (M,)
+        Shear-centre positions [semichords from mid-chord].
+    weighting : {"omega_h", "seconds"} or float
+        A name or omega_ref [rad/s] (:func:`weighting_time_scale`).
 
     Returns
     -------
@@ -380,6 +405,10 @@ def channel_zeros(model, U: float, output: str) -> ChannelZeros:
     ----------
     output : str
         A state name of the model (e.g. ``"theta"``, ``"h"``, ``"alpha_e"``).
+    model : Airfoil or Aircraft
+        Anything with ``coefficients()`` (:func:`aeroservo.models.check_model`).
+    U : float
+        Airspeed ``U/(b omega_h)`` [-].
     """
     U = check_airspeed(U)
     cs = check_model(model).coefficients()
@@ -391,6 +420,15 @@ def channel_zeros(model, U: float, output: str) -> ChannelZeros:
 
 def pole_zero_migration(model, U_values, outputs) -> pd.DataFrame:
     """Open-loop poles and channel zeros as they move with airspeed (Figs. 4, 8, 12).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+        Open-loop structure.
+    U_values : array_like
+        Airspeeds ``U/(b omega_h)`` [-].
+    outputs : sequence of str
+        Output channels whose zeros are traced (:func:`aeroservo.transmission_zeros.channel_zeros`).
 
     Returns
     -------
@@ -426,6 +464,21 @@ def closed_loop_boundaries(models, labels, U_des: float, U_max: float, Q=None, R
     Returns the two tables of :func:`aeroservo.stability.boundaries_table`; the summary gains
     ``U_des [-]``, ``J [-]`` and ``lqr_status`` columns. Where the synthesis failed, the
     model's boundaries are not computed: its summary row has NaN speeds and the status.
+
+    Parameters
+    ----------
+    models : sequence of Airfoil or Aircraft
+        The structures, each with its own law.
+    labels : sequence of dict
+        Columns identifying each model, one dict per model (:func:`aeroservo.stability.boundaries_table`).
+    U_des : float
+        Design airspeed of every law ``U/(b omega_h)`` [-].
+    U_max : float
+        Upper end of the airspeed range [-].
+    Q, R, X0, weighting, x0_rates
+        As in :func:`lqr_design`.
+    sweep_points : int
+        Points of each model's cross-checking sweep.
     """
     models = [check_model(m, f"models[{i}]") for i, m in enumerate(models)]
     designs = [lqr_design(m, U_des, Q, R, X0=X0, weighting=weighting, x0_rates=x0_rates) for m in models]
@@ -445,6 +498,15 @@ def closed_loop_boundaries(models, labels, U_des: float, U_max: float, Q=None, R
 
 def closed_loop_root_locus(model, G, U_values) -> pd.DataFrame:
     """Eigenvalues of ``A(U) + B G`` for a fixed gain as U varies (velocity root locus, Figs. 9, 13).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+        The structure the gain acts on.
+    G : array_like, shape (1, n)
+        Fixed state-feedback gain of ``u = G x`` [rad per state unit].
+    U_values : array_like
+        Airspeeds ``U/(b omega_h)`` [-].
 
     Returns
     -------
@@ -469,6 +531,10 @@ def design_law(model, design: Mapping, Q=None, R: float = 1.0, *, weighting: str
     design : mapping
         ``a_e`` (and ``x_bar`` for the aircraft) set the structure; ``U_des`` the design speed;
         ``Q_theta`` (aircraft) the weight on output ``theta``, on top of ``Q``.
+    model : Airfoil or Aircraft
+        Base structure.
+    Q, R, weighting
+        As in :func:`lqr_design`.
 
     Returns
     -------

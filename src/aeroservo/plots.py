@@ -61,7 +61,15 @@ def boundaries_plot(summary: pd.DataFrame, crossings: pd.DataFrame | None = None
         Columns for the abscissa and for the curve family (e.g. ``tail_ratio [-]``).
     group_label : str, optional
         How the legend names the group (default: the column name).
+    kinds : sequence of str
+        Instability kinds, one panel each.
+    U_max : float, optional
+        Upper end of the airspeed range [-]: the upper limit of the speed axis.
+    title : str, optional
+        Figure title.
 
+    Notes
+    -----
     Lines join the first onsets; every other crossing is a marker (onset filled, recovery
     open), so humps and recoveries stay visible.
     """
@@ -157,7 +165,13 @@ def cost_contour_plot(cost: pd.DataFrame, boundaries: pd.DataFrame | None = None
         ``a_e [-]``, ``U_des [-]``, ``J [-]``, ``status`` on a full grid.
     boundaries : DataFrame, optional
         Open-loop ``a_e [-]``, ``U_flutter [-]``, ``U_divergence [-]`` drawn on top.
+    levels : int
+        Number of contour levels.
+    title : str, optional
+        Figure title.
 
+    Notes
+    -----
     Grid points where the synthesis failed are marked with a cross, never silently dropped.
     """
     grid = cost.pivot(index="U_des [-]", columns="a_e [-]", values="J [-]")
@@ -215,7 +229,13 @@ def pole_zero_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale:
         Column splitting the data into side-by-side panels (e.g. ``a_e [-]``).
     time_scale : float
         Divide s by this (``omega_h`` [rad/s]) for nondimensional axes.
+    xlim, ylim : tuple of float
+        Axis limits [units of s / time_scale].
+    title : str, optional
+        Figure title.
 
+    Notes
+    -----
     Poles are coloured by airspeed; each channel's zeros have their own marker; zeros that
     failed verification are drawn hollow and grey.
     """
@@ -262,6 +282,14 @@ def root_locus_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale
     data : DataFrame
         ``U [-]``, ``real [1/s]``, ``imag [1/s]`` (from
         :func:`aeroservo.control.closed_loop_root_locus`), plus ``panels`` if given.
+    panels : str, optional
+        Column splitting the data into side-by-side panels.
+    time_scale : float
+        Divide s by this (``omega_h`` [rad/s]) for nondimensional axes.
+    xlim, ylim : tuple of float
+        Axis limits [units of s / time_scale].
+    title : str, optional
+        Figure title.
     """
     keys = [None] if panels is None else list(dict.fromkeys(data[panels]))
     fig = Figure(figsize=(5.6 * len(keys) + 0.8, 5.0), layout="constrained")
@@ -294,6 +322,8 @@ def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | No
         ``F_s(U=<u>) [-]`` per evaluated speed.
     parameters : sequence of str
         Parameter columns to draw, each on its own axis in panel (a).
+    title : str, optional
+        Figure title.
     """
     fig = Figure(figsize=(11.5, 4.8), layout="constrained")
     left, right = fig.subfigures(1, 2, width_ratios=[1, 1.15])
@@ -324,7 +354,17 @@ def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | No
 
 
 def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: str | None = None) -> Figure:
-    """Optimal sensitivities ``dF_s(U)/d<parameter>`` against design cycle (Fig. 11)."""
+    """Optimal sensitivities ``dF_s(U)/d<parameter>`` against design cycle (Fig. 11).
+
+    Parameters
+    ----------
+    history : DataFrame
+        Tailoring history with ``cycle`` and the sensitivity columns of ``parameter``.
+    parameter : str
+        Design parameter whose sensitivities are drawn.
+    title : str, optional
+        Figure title.
+    """
     fig = Figure(figsize=(6.4, 4.4), layout="constrained")
     ax = fig.subplots()
     columns = speed_columns(history.columns, "dF_s", parameter)
@@ -349,7 +389,11 @@ def assumption_sweep_plot(table: pd.DataFrame, *, title: str | None = None) -> F
     table : DataFrame
         From :func:`aeroservo.sweeps.sweep_table`: ``assumption``, ``value``, ``metric``,
         ``result``, ``baseline``, ``change``, ``appears``.
+    title : str, optional
+        Figure title.
 
+    Notes
+    -----
     Colour is the change relative to the baseline (clipped at ±50 %); each cell is annotated with
     the variant's result ("∞": no such instability below the speed range; "none": no such feature).
     """

@@ -33,7 +33,13 @@ COST_GRID_FIGURES = {"fig03": "aircraft", "fig05": "airfoil"}
 def udes_label(U_des: float) -> str:
     """File label of a design speed [-]: the shortest decimal that reads back as the same float,
     with at least one decimal (6 -> ``"6.0"`` as in fig06_udes6.0.png, 6.25 -> ``"6.25"``), so
-    distinct speeds get distinct files."""
+    distinct speeds get distinct files.
+
+    Parameters
+    ----------
+    U_des : float
+        Design airspeed ``U/(b omega_h)`` [-].
+    """
     text = format(Decimal(repr(float(U_des))), "f")
     return text if "." in text else text + ".0"
 

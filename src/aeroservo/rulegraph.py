@@ -19,6 +19,11 @@ _EDGE = re.compile(r"^\s*(\d+)\s*->\s*(\d+)", re.M)
 def edges_from_dot(dot: str) -> list[tuple[str, str]]:
     """The ``(upstream rule, downstream rule)`` pairs of a ``snakemake --rulegraph`` dot text, sorted.
 
+    Parameters
+    ----------
+    dot : str
+        Output of ``snakemake --rulegraph``.
+
     Raises
     ------
     ValueError
@@ -39,6 +44,11 @@ def layered_layout(edges) -> dict[str, tuple[int, float]]:
     A rule's layer is the length of the longest path to it, so every edge points to a later layer.
     Within a layer, rules are ordered by the mean row of their upstream rules (one barycentre
     sweep, ties by name), which keeps most edges short and uncrossed.
+
+    Parameters
+    ----------
+    edges : sequence of (str, str)
+        ``(upstream, downstream)`` rule pairs (:func:`edges_from_dot`).
 
     Raises
     ------

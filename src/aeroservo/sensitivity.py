@@ -446,7 +446,7 @@ def evaluate_index(law: LawSensitivity, U: float, *, rho: float = 1.0, time_unit
     U : float
         Analysed airspeed ``U/(b omega_h)`` [-], >= 0.
     rho : float
-        KS parameter of Eq. 15 [-], > 0.
+        KS parameter of Eq. 15 [time unit], > 0.
     time_unit : {"seconds", "omega_h"}
         Unit of the eigenvalues in the index: 1/s, or divided by ``omega_h``.
     """
@@ -512,7 +512,15 @@ def index_and_gradient(model, design: Mapping, U: float, *, Q=None, R: float = 1
 def indices_and_gradients(model, design: Mapping, speeds: Sequence[float], *, Q=None, R: float = 1.0,
                           weighting: str = "omega_h", time_unit: str = "seconds",
                           rho: float = 1.0) -> list[IndexGradient]:
-    """:func:`index_and_gradient` at several airspeeds with one synthesis (one Riccati solve)."""
+    """:func:`index_and_gradient` at several airspeeds with one synthesis (one Riccati solve).
+
+    Parameters
+    ----------
+    model, design, Q, R, weighting, time_unit, rho
+        As in :func:`index_and_gradient`.
+    speeds : sequence of float
+        Analysed airspeeds ``U/(b omega_h)`` [-].
+    """
     _validate_common(time_unit, rho)
     speeds = [_validate_speed(u) for u in speeds]
     law = law_sensitivity(model, design, Q=Q, R=R, weighting=weighting)

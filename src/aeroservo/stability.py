@@ -119,6 +119,11 @@ def bialternate_sum(A: np.ndarray) -> np.ndarray:
     Its eigenvalues are ``lambda_i + lambda_j`` for ``i < j`` (Stéphanos/Fuller), so it is
     singular exactly when two eigenvalues of ``A`` sum to zero, e.g. a pair ``±i omega``.
     Returned for the index pairs ``(p, q)``, ``p > q``, in ``numpy.tril_indices(n, -1)`` order.
+
+    Parameters
+    ----------
+    A : ndarray, shape (n, n)
+        Square matrix (e.g. a state matrix [1/s]).
     """
     A = np.asarray(A)
     n = A.shape[-1]
@@ -295,7 +300,7 @@ def stability_index(eigenvalues, rho: float = 1.0) -> float:
     eigenvalues : array_like of complex
         System eigenvalues, in the time unit chosen for the index [1/s].
     rho : float
-        Scaling parameter [-] (> 0); the paper uses 1.
+        Scaling parameter [time unit of the eigenvalues] (> 0); the paper uses 1.
     """
     if not rho > 0:
         raise ValueError(f"invalid rho = {rho!r}: must be > 0")

@@ -639,7 +639,17 @@ def solve_design_lp(values, gradient_k, constraints, bounds, move_limits, free, 
 
 def classify_speed(F: float, sigma_max: float, unstable_between: bool = False) -> str:
     """``"unstable"`` (sigma_max >= 0), ``"unstable_between"`` (unstable between the previous speed
-    and this one), ``"stable"`` (F < 0) or ``"indeterminate"`` (sigma_max < 0 <= F)."""
+    and this one), ``"stable"`` (F < 0) or ``"indeterminate"`` (sigma_max < 0 <= F).
+
+    Parameters
+    ----------
+    F : float
+        KS stability index at the speed [time unit].
+    sigma_max : float
+        Largest eigenvalue real part at the speed [time unit].
+    unstable_between : bool
+        Whether the model was unstable between the previous speed and this one.
+    """
     if sigma_max >= 0:
         return "unstable"
     if unstable_between:

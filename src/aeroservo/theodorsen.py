@@ -32,7 +32,15 @@ __all__ = [
 
 @dataclass(frozen=True)
 class TFunctions:
-    """Theodorsen's T-functions for hinge position ``c`` and elastic axis ``a`` [semichords]."""
+    """Theodorsen's T-functions for hinge position ``c`` and elastic axis ``a`` [semichords].
+
+    Attributes
+    ----------
+    c, a : float
+        Hinge position and elastic axis [semichords from mid-chord].
+    T1, T2, T3, T4, T5, T7, T8, T9, T10, T11, T12, T13, T14 : float
+        Theodorsen's T-functions of ``c`` and ``a`` (NACA Rep. 496; paper/model.md §4) [-].
+    """
 
     c: float
     a: float
@@ -116,6 +124,13 @@ class WagnerApproximation:
 
     In the Laplace domain ``C(s) = 1 - sum A_i s / (s + b_i)`` (s nondimensional), so the
     lags of the paper's Eq. 4 are ``b_i``.
+
+    Attributes
+    ----------
+    amplitudes : tuple of float
+        ``A_i`` [-].
+    lags : tuple of float
+        ``b_i`` [-] (per unit of ``U t / b``), > 0.
     """
 
     amplitudes: tuple[float, ...]
@@ -163,6 +178,15 @@ class SectionLoads:
     where ``CQ`` is the lift-deficiency operator C applied to ``Q`` (C = 1 quasi-steady;
     exact C(k) harmonic; Wagner lag states in the time domain). ``w`` distributes the
     circulatory lift over the generalised forces.
+
+    Attributes
+    ----------
+    M_nc, D_nc, K_nc : ndarray, shape (n, n)
+        Noncirculatory mass, damping and stiffness coefficients [-] (n = 3, or 2 without flap).
+    w : ndarray, shape (n,)
+        Distribution of the circulatory lift over the generalised forces [-].
+    e_d, e_v : ndarray, shape (n,)
+        Upwash ``Q`` from displacements and from rates [-].
     """
 
     M_nc: np.ndarray
