@@ -382,7 +382,8 @@ def ks_sensitivity(A_plus, dA_plus: Mapping, rho: float = 1.0, scale: float = 1.
     U : float
         Airspeed ``U/(b omega_h)`` [-], recorded in the result only.
     condition_limit, separation_rtol, weight_floor : float
-        Dimensionless thresholds [-]; see :data:`CONDITION_LIMIT`, :data:`SEPARATION_RTOL`, :data:`WEIGHT_FLOOR`.
+        Dimensionless thresholds [-]; see :data:`CONDITION_LIMIT`, :data:`SEPARATION_RTOL`,
+        :data:`WEIGHT_FLOOR`.
 
     Returns
     -------
