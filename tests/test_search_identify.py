@@ -7,12 +7,16 @@ set (:data:`TRUTH`). Its statements are the claim values (``project_value``) tha
 
 How the targets enter: the registered checks compare with the *paper's* numbers, so they cannot
 score against a synthetic paper. :func:`synthetic_paper_evaluator` keeps the project's machinery
-(``claim_tables`` -> ``score_claims``) and replaces only the comparison: a claim's discrepancy
-is the largest normalised distance ``|c - t| / (rel |t| + abs)`` between the numbers its value
-states for the candidate (``c``) and for the synthetic paper (``t``), bounded by 2 as the real
-checks are (``x`` up to 1 = reproduced, then ``2 - 1/x``); a value stating a different count of
-numbers is a different statement (discrepancy 2, ``not``). The engine treats the evaluator as
-opaque (``reconstruction_search.evaluator``'s contract), so no hook in search.py is needed.
+(:func:`aeroservo.search.claims_evaluator`: ``claim_tables`` -> ``score_claims``) and replaces
+only the comparison: a claim's discrepancy is the largest normalised distance
+``|c - t| / (rel |t| + abs)`` between the numbers its value states for the candidate (``c``) and
+for the synthetic paper (``t``), bounded by 2 as the real checks are (``x`` up to 1 = reproduced,
+then ``2 - 1/x``); a value stating a different count of numbers is a different statement
+(discrepancy 2, the cap). The engine treats the evaluator as opaque
+(``reconstruction_search.evaluator``'s contract), so no hook in search.py is needed.
+
+Can fail: with a tight tolerance (2 %, 0.01) the same search picked flap states weighted (measured),
+and :func:`misses` rejects today's default and any value moved half a range off the truth.
 """
 import copy
 import re
@@ -24,10 +28,12 @@ import pytest
 import yaml
 
 from aeroservo import search
-from aeroservo.claims import claims_at, score_claims
-from aeroservo.evaluation import claim_tables
+from aeroservo.claims import claims_at
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from search_synthetic import _bounded, _verdict  # noqa: E402  (the same bounding and verdicts)
+
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())
 
 #: The hidden reconstruction (issue 9's probe: lighter body, slower weighting, flap states unweighted).
@@ -55,14 +61,9 @@ def value_distance(candidate: str, target: str, rel: float, abs_: float) -> floa
     return max((abs(x - y) / (rel * abs(y) + abs_) for x, y in zip(c, t)), default=0.0)
 
 
-def _bounded(x: float) -> float:
-    return x if x <= 1 else 2.0 - 1.0 / x
-
-
 def _project_claims(config) -> pd.DataFrame:
-    """The project's screen-level claim scores of one configuration (as ``claims_evaluator`` makes them)."""
-    tables = claim_tables(config, "screen")
-    return score_claims(tables, {"omega_h": config["airfoil"]["omega_h"]}, ids=claims_at("screen"))
+    """The project's screen-level claim scores of one configuration (its values are the statements)."""
+    return search.claims_evaluator(config, "screen")
 
 
 def _truth_config(base):
@@ -85,8 +86,7 @@ def synthetic_paper_evaluator(paper: pd.DataFrame, rel: float, abs_: float):
         scores = _project_claims(config)
         x = [value_distance(v, targets[i], rel, abs_) for i, v in zip(scores["id"], scores["project_value"])]
         discrepancy = [_bounded(d) for d in x]
-        verdict = ["reproduced" if d <= 1 else ("qualitatively" if d < 2 else "not") for d in discrepancy]
-        return scores.assign(discrepancy=discrepancy, verdict=verdict)
+        return scores.assign(discrepancy=discrepancy, verdict=[_verdict(d) for d in discrepancy])
 
     evaluate.claim_ids = claims_at("screen")
     return evaluate
@@ -108,12 +108,12 @@ def misses(dimensions, best: pd.Series, truth=TRUTH, resolution=RESOLUTION) -> l
     """The dimensions whose value in ``best`` is not the truth within ``resolution`` (a choice: not equal)."""
     out = []
     for d in dimensions:
-        value = search._uncell(d, best[d.name])
+        value = best[d.name]  # as a candidate table stores it: a float, or a choice's JSON text
         if d.numeric:
-            if not abs(d.unit(value) - d.unit(truth[d.name])) <= resolution:
+            if not abs(d.unit(float(value)) - d.unit(truth[d.name])) <= resolution:
                 out.append(f"{d.name}: {value} (truth {truth[d.name]})")
-        elif search.encode(value) != search.encode(truth[d.name]):
-            out.append(f"{d.name}: {value!r} (truth {truth[d.name]!r})")
+        elif value != search.encode(truth[d.name]):
+            out.append(f"{d.name}: {value} (truth {search.encode(truth[d.name])})")
     return out
 
 
@@ -145,5 +145,6 @@ def test_search_recovers_a_synthetic_paper_made_by_the_project_model():
     # a wrong recovery fails the same check: each dimension moved off the truth by more than the resolution
     for d in dims:
         wrong = best.copy()
-        wrong[d.name] = search._cell(d, d.value((d.unit(TRUTH[d.name]) + 0.5) % 1.0))
+        moved = d.value((d.unit(TRUTH[d.name]) + 0.5) % 1.0)
+        wrong[d.name] = moved if d.numeric else search.encode(moved)
         assert misses(dims, wrong) != [], d.name
