@@ -48,12 +48,7 @@ def _all_public():
     return sorted(seen.values(), key=lambda item: item[0])
 
 
-# Modules the reconstruction-search helper is rewriting in parallel (wave 2): their failures are
-# expected until that branch documents them; drop this set once it does.
-PENDING_MODULES = ("aeroservo.search.", "aeroservo.search_plots.")
-PUBLIC = [pytest.param(q, o, id=q, marks=pytest.mark.xfail(reason="search modules pending"))
-          if q.startswith(PENDING_MODULES) else pytest.param(q, o, id=q)
-          for q, o in _all_public()]
+PUBLIC = [pytest.param(q, o, id=q) for q, o in _all_public()]
 
 
 def sections(doc: str) -> dict[str, str]:

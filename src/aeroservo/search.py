@@ -59,7 +59,8 @@ class Dimension:
     key : str
         Dotted configuration key path the value is written to.
     lo, hi : float or None
-        Range of a numeric dimension (``lo < hi``; ``lo > 0`` for ``scale = "log"``).
+        Range of a numeric dimension [units of the value at ``key``] (``lo < hi``; ``lo > 0``
+        for ``scale = "log"``).
     scale : str or None
         ``"linear"`` or ``"log"`` (numeric dimensions).
     choices : tuple or None
@@ -126,7 +127,15 @@ def _uncell(dimension: Dimension, cell):
 
 
 def get_key(config: Mapping, key: str):
-    """The value at dotted key path ``key``; KeyError naming the first missing component."""
+    """The value at dotted key path ``key``; KeyError naming the first missing component.
+
+    Parameters
+    ----------
+    config : mapping
+        A nested configuration.
+    key : str
+        Dotted key path, e.g. ``"assumptions.body_mass_ratio.value"``.
+    """
     node = config
     for depth, part in enumerate(key.split(".")):
         if not isinstance(node, Mapping) or part not in node:
@@ -136,7 +145,13 @@ def get_key(config: Mapping, key: str):
 
 
 def nested(values: Mapping[str, object]) -> dict:
-    """``{"a.b": 1, "a.c": 2}`` -> ``{"a": {"b": 1, "c": 2}}``."""
+    """``{"a.b": 1, "a.c": 2}`` -> ``{"a": {"b": 1, "c": 2}}``.
+
+    Parameters
+    ----------
+    values : mapping of str to object
+        Values by dotted key path (deep-copied into the result).
+    """
     out: dict = {}
     for key, value in values.items():
         *parents, last = key.split(".")
@@ -148,7 +163,15 @@ def nested(values: Mapping[str, object]) -> dict:
 
 
 def deep_merge(base: Mapping, overrides: Mapping) -> dict:
-    """``base`` with ``overrides`` applied key by key (mappings merged, everything else replaced)."""
+    """``base`` with ``overrides`` applied key by key (mappings merged, everything else replaced).
+
+    Parameters
+    ----------
+    base : mapping
+        The nested configuration to start from (not modified).
+    overrides : mapping
+        Nested values that take precedence over ``base``.
+    """
     out = dict(base)
     for key, value in overrides.items():
         merge = isinstance(value, Mapping) and isinstance(base.get(key), Mapping)
@@ -186,6 +209,14 @@ def _parse_dimension(config: Mapping, name: str, spec: Mapping) -> Dimension:
 
 def parse_dimensions(config: Mapping, dimensions: Mapping[str, Mapping]) -> tuple[Dimension, ...]:
     """The search dimensions of ``reconstruction_search.dimensions``, checked against ``config``.
+
+    Parameters
+    ----------
+    config : mapping
+        The full configuration (every dimension's ``key`` must be in it).
+    dimensions : mapping of str to mapping
+        Specification by dimension name: ``key``, and either ``range: [lo, hi]`` (optional
+        ``scale``, ``aliases``) or ``choices``; optional ``source``.
 
     Raises
     ------
@@ -248,7 +279,13 @@ def validate_search(config: Mapping, claim_ids: Sequence[str]) -> tuple[Dimensio
 
 
 def resolve_evaluator(spec: str) -> Callable[[Mapping, str], pd.DataFrame]:
-    """The function named by ``"module:function"`` (``reconstruction_search.evaluator``)."""
+    """The function named by ``"module:function"`` (``reconstruction_search.evaluator``).
+
+    Parameters
+    ----------
+    spec : str
+        ``"module:function"``, e.g. ``"aeroservo.search:claims_evaluator"``.
+    """
     module, _, name = spec.partition(":")
     try:
         return getattr(importlib.import_module(module), name)
@@ -287,20 +324,46 @@ def _registry_ids() -> tuple[str, ...]:
 
 
 def evaluator_claim_ids(evaluate) -> tuple[str, ...]:
-    """The claim ids an evaluator can return: its ``claim_ids`` attribute, else the registry's."""
+    """The claim ids an evaluator can return: its ``claim_ids`` attribute, else the registry's.
+
+    Parameters
+    ----------
+    evaluate : callable
+        An evaluator ``evaluate(config, fidelity) -> DataFrame``.
+    """
     ids = getattr(evaluate, "claim_ids", None)
     return tuple(ids) if isinstance(ids, (list, tuple)) else _registry_ids()
 
 
 def sobol_units(n_dims: int, n: int, seed: int) -> np.ndarray:
-    """``n`` scrambled Sobol points in [0, 1)^n_dims (``n`` a power of 2), fixed by ``seed``."""
+    """``n`` scrambled Sobol points in [0, 1)^n_dims (``n`` a power of 2), fixed by ``seed``.
+
+    Parameters
+    ----------
+    n_dims : int
+        Number of coordinates per point (search dimensions).
+    n : int
+        Number of points, a power of 2.
+    seed : int
+        Seed of the scrambling.
+    """
     if not _is_power_of_two(n):
         raise ValueError(f"Sobol sample size {n}: must be a power of 2")
     return qmc.Sobol(d=n_dims, scramble=True, seed=seed).random_base2(int(math.log2(n)))
 
 
 def candidate_table(dimensions: Sequence[Dimension], units: np.ndarray, prefix: str) -> pd.DataFrame:
-    """Candidates from unit coordinates: ``candidate`` id (``<prefix><index>``) and one column per dimension."""
+    """Candidates from unit coordinates: ``candidate`` id (``<prefix><index>``) and one column per dimension.
+
+    Parameters
+    ----------
+    dimensions : sequence of Dimension
+        The search dimensions, in column order.
+    units : ndarray
+        Unit coordinates in [0, 1] [-], shape ``(n_candidates, len(dimensions))``.
+    prefix : str
+        Start of each candidate id (``"s"`` screen, ``"r"`` refine).
+    """
     width = max(4, len(str(len(units))))
     rows = [{"candidate": f"{prefix}{i:0{width}d}", **{d.name: _cell(d, d.value(u)) for d, u in zip(dimensions, row)}}
             for i, row in enumerate(units)]
@@ -308,19 +371,48 @@ def candidate_table(dimensions: Sequence[Dimension], units: np.ndarray, prefix: 
 
 
 def default_candidate(config: Mapping, dimensions: Sequence[Dimension]) -> pd.DataFrame:
-    """Today's configuration as a candidate row (id :data:`DEFAULT_ID`)."""
+    """Today's configuration as a candidate row (id :data:`DEFAULT_ID`).
+
+    Parameters
+    ----------
+    config : mapping
+        The full configuration whose values at the dimensions' keys are read.
+    dimensions : sequence of Dimension
+        The search dimensions, in column order.
+    """
     row = {"candidate": DEFAULT_ID, **{d.name: _cell(d, get_key(config, d.key)) for d in dimensions}}
     return pd.DataFrame([row], columns=["candidate", *(d.name for d in dimensions)])
 
 
 def stage_count(section: Mapping, stage: str) -> int:
-    """How many candidates a stage evaluates (screen and full include the default)."""
+    """How many candidates a stage evaluates (screen and full include the default).
+
+    Parameters
+    ----------
+    section : mapping
+        The ``reconstruction_search`` configuration section.
+    stage : str
+        One of :data:`STAGES`.
+    """
     return {"screen": section["screen_candidates"] + 1, "full": section["full_candidates"] + 1,
             "refine": section["refinement"]["candidates"]}[stage]
 
 
 def candidate_config(base: Mapping, dimensions: Sequence[Dimension], row: Mapping, grids: Mapping) -> dict:
-    """The configuration of one candidate: ``base``, then the fidelity's grid overrides, then its values."""
+    """The configuration of one candidate: ``base``, then the fidelity's grid overrides, then its values.
+
+    Parameters
+    ----------
+    base : mapping
+        The full configuration.
+    dimensions : sequence of Dimension
+        The search dimensions.
+    row : mapping
+        One candidate-table row (cells as in :func:`candidate_table`).
+    grids : mapping
+        Grid overrides of the fidelity by dotted key path
+        (``reconstruction_search.grids.<fidelity>``).
+    """
     values = {d.key: _uncell(d, row[d.name]) for d in dimensions}
     return deep_merge(deep_merge(base, nested(grids)), nested(values))
 
@@ -328,6 +420,21 @@ def candidate_config(base: Mapping, dimensions: Sequence[Dimension], row: Mappin
 def evaluate_candidates(base: Mapping, dimensions: Sequence[Dimension], candidates: pd.DataFrame, fidelity: str,
                         evaluate: Callable[[Mapping, str], pd.DataFrame], grids: Mapping) -> pd.DataFrame:
     """Every claim of every candidate at ``fidelity``, long format.
+
+    Parameters
+    ----------
+    base : mapping
+        The full configuration every candidate starts from.
+    dimensions : sequence of Dimension
+        The search dimensions, columns of ``candidates``.
+    candidates : DataFrame
+        Candidate table (:func:`candidate_table`, :func:`default_candidate`).
+    fidelity : str
+        Claim set passed to ``evaluate`` (``"screen"`` or ``"full"``).
+    evaluate : callable
+        ``evaluate(config, fidelity) -> DataFrame`` with at least :data:`CLAIM_COLUMNS`.
+    grids : mapping
+        Grid overrides of the fidelity by dotted key path (see :func:`candidate_config`).
 
     Returns
     -------
@@ -355,6 +462,17 @@ def score_candidates(long: pd.DataFrame, fit_ids: Sequence[str], held_out_ids: S
 
     Only the claims ``long`` contains count (a screen does not decide the tailoring claims).
 
+    Parameters
+    ----------
+    long : DataFrame
+        Claims of the candidates (:func:`evaluate_candidates`).
+    fit_ids : sequence of str
+        Claim ids summed into the fit score.
+    held_out_ids : sequence of str
+        Claim ids summed into the held-out score.
+    cap : float
+        Largest discrepancy one claim contributes; a pending claim counts as ``cap`` [-].
+
     Returns
     -------
     DataFrame
@@ -377,12 +495,30 @@ def score_candidates(long: pd.DataFrame, fit_ids: Sequence[str], held_out_ids: S
 
 
 def ranked(scores: pd.DataFrame, column: str = "fit_score [-]") -> pd.DataFrame:
-    """``scores`` best first (lowest ``column``; ties keep table order, so ranking is deterministic)."""
+    """``scores`` best first (lowest ``column``; ties keep table order, so ranking is deterministic).
+
+    Parameters
+    ----------
+    scores : DataFrame
+        Scores (:func:`score_candidates`).
+    column : str
+        The score column to rank by.
+    """
     return scores.sort_values(column, kind="stable").reset_index(drop=True)
 
 
 def promote(candidates: pd.DataFrame, scores: pd.DataFrame, n: int) -> pd.DataFrame:
-    """The default plus the ``n`` best screened candidates (by fit score), in rank order."""
+    """The default plus the ``n`` best screened candidates (by fit score), in rank order.
+
+    Parameters
+    ----------
+    candidates : DataFrame
+        The screened candidates, including the default row.
+    scores : DataFrame
+        Their scores (:func:`score_candidates`).
+    n : int
+        Number of candidates promoted besides the default.
+    """
     best = ranked(scores[scores["candidate"] != DEFAULT_ID])["candidate"].head(n)
     order = [DEFAULT_ID, *best]
     return candidates.set_index("candidate").loc[order].reset_index()
@@ -394,6 +530,21 @@ def refine_candidates(dimensions: Sequence[Dimension], candidates: pd.DataFrame,
 
     Numeric dimensions vary over a box of width ``shrink`` (in unit coordinates) centred on the
     best value and clipped to the range; discrete dimensions keep the best's choice.
+
+    Parameters
+    ----------
+    dimensions : sequence of Dimension
+        The search dimensions.
+    candidates : DataFrame
+        The candidates of the stage before.
+    scores : DataFrame
+        Their scores (:func:`score_candidates`).
+    n : int
+        Number of points, 0 or a power of 2.
+    shrink : float
+        Width of the box in unit coordinates [-] (1 = the whole range).
+    seed : int
+        Seed of the scrambling (the cloud uses ``seed + 1``, so it differs from the screen).
     """
     if n == 0:
         return pd.DataFrame(columns=["candidate", *(d.name for d in dimensions)])
@@ -411,7 +562,19 @@ def refine_candidates(dimensions: Sequence[Dimension], candidates: pd.DataFrame,
 
 
 def candidates_wide(candidates: pd.DataFrame, long: pd.DataFrame, scores: pd.DataFrame, stage: str) -> pd.DataFrame:
-    """One row per candidate: its values, stage, fidelity, scores, and each claim's verdict, discrepancy and value."""
+    """One row per candidate: its values, stage, fidelity, scores, and each claim's verdict, discrepancy and value.
+
+    Parameters
+    ----------
+    candidates : DataFrame
+        The stage's candidate values.
+    long : DataFrame
+        Their claims (:func:`evaluate_candidates`).
+    scores : DataFrame
+        Their scores (:func:`score_candidates`).
+    stage : str
+        One of :data:`STAGES`.
+    """
     ids = list(pd.unique(long["id"]))
     tables = {what: long.pivot(index="candidate", columns="id", values=source)
               for what, source in (("verdict", "verdict"), ("discrepancy [-]", "discrepancy"), ("value", "project_value"))}
@@ -441,6 +604,19 @@ def degeneracy(dimensions: Sequence[Dimension], candidates: pd.DataFrame, scores
     (0 = one value, 1 = the whole range); for a discrete one (distinct choices - 1) / (choices - 1)
     (0 = one choice, 1 = every choice). ``pinned`` when the spread is at most ``pinned_spread``, ``free`` otherwise;
     ``undetermined`` when fewer than 2 candidates tie (one point says nothing about a spread).
+
+    Parameters
+    ----------
+    dimensions : sequence of Dimension
+        The search dimensions.
+    candidates : DataFrame
+        Candidate values.
+    scores : DataFrame
+        Their scores (:func:`score_candidates`).
+    tolerance : float
+        Fit-score distance from the best within which a candidate ties [-].
+    pinned_spread : float
+        Largest spread still called ``pinned`` [-].
 
     Returns
     -------
@@ -477,6 +653,13 @@ def _figure_scores(long: pd.DataFrame, cap: float) -> pd.DataFrame:
 def leave_one_figure_out(long: pd.DataFrame, cap: float) -> pd.DataFrame:
     """For each figure: the best candidate on the other figures' claims, scored on the left-out one.
 
+    Parameters
+    ----------
+    long : DataFrame
+        Full-fidelity claims of the candidates (:func:`evaluate_candidates`).
+    cap : float
+        Largest discrepancy one claim contributes; a pending claim counts as ``cap`` [-].
+
     Returns
     -------
     DataFrame
@@ -501,6 +684,11 @@ def leave_one_figure_out(long: pd.DataFrame, cap: float) -> pd.DataFrame:
 def never_reproduced(long: pd.DataFrame) -> pd.DataFrame:
     """Claims that no candidate reproduces, with the closest candidate (least discrepancy) and its value.
 
+    Parameters
+    ----------
+    long : DataFrame
+        Claims of the candidates (:func:`evaluate_candidates`), of any stages.
+
     Returns
     -------
     DataFrame
@@ -520,6 +708,17 @@ def never_reproduced(long: pd.DataFrame) -> pd.DataFrame:
 
 def lost_claims(long: pd.DataFrame, candidate: str, cap: float, against: str = DEFAULT_ID) -> pd.DataFrame:
     """Claims on which ``candidate`` does worse than ``against`` (a worse verdict, or a larger capped discrepancy).
+
+    Parameters
+    ----------
+    long : DataFrame
+        Claims of the candidates (:func:`evaluate_candidates`).
+    candidate : str
+        Id of the candidate examined.
+    cap : float
+        Largest discrepancy one claim contributes; a pending claim counts as ``cap`` [-].
+    against : str
+        Id of the candidate compared with (today's default unless given).
 
     Returns
     -------
@@ -569,6 +768,7 @@ def search_summary(dimensions: Sequence[Dimension], candidates: pd.DataFrame, lo
     Parameters
     ----------
     dimensions : sequence of Dimension
+        The search dimensions.
     candidates : DataFrame
         Values of every full-fidelity candidate (full and refine stages).
     long : DataFrame

@@ -94,7 +94,14 @@ def _short(value) -> str:
 
 
 def search_never_reproduced_plot(summary: pd.DataFrame) -> Figure:
-    """The claims no candidate reproduces: the least discrepancy [-] reached, with the closest candidate."""
+    """The claims no candidate reproduces: the least discrepancy [-] reached, with the closest candidate.
+
+    Parameters
+    ----------
+    summary : DataFrame
+        ``summary.csv`` (:func:`aeroservo.search.search_summary`); its ``never_reproduced`` rows
+        are drawn.
+    """
     rows = summary[summary["section"] == "never_reproduced"]
     fig = Figure(figsize=(8.0, 1.2 + 0.3 * max(len(rows), 1)), layout="constrained")
     ax = fig.add_subplot()
