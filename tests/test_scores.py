@@ -9,6 +9,7 @@ import pytest
 
 from aeroservo import claims
 from aeroservo.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
+from aeroservo.ridges import ridge_speed
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference" / "data"
@@ -121,5 +122,5 @@ def test_initial_cycle_claims_read_cycle_zero_only(reference):
 
 def test_ridge_is_the_highest_interior_maximum():
     U = [6.5, 7.0, 7.5, 8.0, 8.5, 9.0]
-    assert claims.ridge_speed([1, 2, 1, 5, 1, 0], U) == 8.0  # a lower bump comes first
-    assert math.isnan(claims.ridge_speed([1, 2, 3, 4, 5, 6], U))
+    assert ridge_speed([1, 2, 1, 5, 1, 0], U) == 8.0  # a lower bump comes first
+    assert math.isnan(ridge_speed([1, 2, 3, 4, 5, 6], U))

@@ -55,6 +55,7 @@ import pandas as pd
 
 from .contracts import check_data_file, find_speed_column, parse_crossings, unstable_step
 from .lqr_status import is_usable_lqr_status
+from .ridges import ridge_speed
 
 __all__ = [
     "VERDICTS",
@@ -69,7 +70,6 @@ __all__ = [
     "CLAIMS",
     "source_files",
     "claims_at",
-    "ridge_speed",
     "check_claim",
     "evaluate_claims",
     "score_claims",
@@ -362,29 +362,6 @@ def _nearest_zero(zeros: pd.DataFrame, channel: str, target: complex):
     values = rows["real [1/s]"].to_numpy() + 1j * rows["imag [1/s]"].to_numpy()
     i = int(np.argmin(np.abs(values - target)))
     return values[i], float(abs(values[i] - target))
-
-
-def ridge_speed(J, U) -> float:
-    """Design speed of a cost ridge: the highest interior local maximum of J along U.
-
-    The paper (Fig. 3) names *regions of high cost*, so among several bumps of J(U_des) the
-    ridge is the highest one, not the first.
-
-    Parameters
-    ----------
-    J : 1-D array_like
-        LQR cost along the design-speed grid [-].
-    U : 1-D array_like
-        The design speeds, increasing [-].
-
-    Returns
-    -------
-    float
-        The U of the ridge [-]; NaN when J has no interior local maximum.
-    """
-    J = np.asarray(J, dtype=float)
-    inner = np.flatnonzero((J[1:-1] > J[:-2]) & (J[1:-1] > J[2:])) + 1
-    return float(np.asarray(U, dtype=float)[inner[np.argmax(J[inner])]]) if inner.size else math.nan
 
 
 def _cost_pivot(cost: pd.DataFrame) -> pd.DataFrame:

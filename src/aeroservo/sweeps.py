@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from .cases import entries_for
-from .claims import ridge_speed
+from .ridges import ridge_speed
 from .control import closed_loop_boundaries, cost_grid
 from .stability import stability_boundaries
 
