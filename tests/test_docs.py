@@ -141,3 +141,12 @@ def test_figure_captions_quote_only_configured_numbers():
         caption = figure["caption"].replace("log₁₀", "")
         stray = [n for n in re.findall(r"\d+(?:\.\d+)?", caption) if float(n) not in allowed]
         assert not stray, f"{figure['id']} caption quotes {stray}, which the configuration does not set"
+
+
+def test_the_readme_states_the_committed_search_answer():
+    """The README's one-line answer of the reconstruction search follows the committed summary."""
+    summary = (ROOT / "results" / "reference" / "search" / "summary.csv").read_text()
+    adopt = re.search(r"^verdict,adopt,(\d)", summary, flags=re.M)
+    assert adopt, "results/reference/search/summary.csv has no verdict,adopt row"
+    says_stay = "**the defaults stay.**" in (ROOT / "README.md").read_text()
+    assert says_stay == (adopt.group(1) == "0"), "README and the committed search summary disagree"
