@@ -248,7 +248,7 @@ display(HTML(f"<p>Derivation, units and every reconstructed choice: {MODEL_LINK}
 #
 # The paper withholds its matrices and several settings, so every result stands on a
 # reconstruction. The reconstruction search (target `reconstruction_search`, configured under
-# `reconstruction_search:` in `workflow/config/config.yaml`; issue 9) samples the unstated
+# `reconstruction_search:` in `workflow/config/config.yaml`; `paper/model.md` §20) samples the unstated
 # assumptions jointly, scores each candidate by the paper's own statements (sum of capped
 # discrepancies, lower is better), and validates the choice honestly: a fixed set of held-out
 # claims is reported as prediction, each figure is also left out in turn, and ties show which
@@ -271,7 +271,7 @@ if Path(search_summary_csv).exists():
              f" ({esc(verdict.at['beats_default_on_fit', 'detail'])}).",
              f"Held-out score at least the default's: <b>{'yes' if verdict.at['held_out_at_least_default', 'value'] == 1 else 'no'}</b>"
              f" ({esc(verdict.at['held_out_at_least_default', 'detail'])}).",
-             "Adoption (issue 9 item 6): " + ("<b>both conditions hold</b>; the lead decides on adopting it."
+             "Adoption (paper/model.md §20): " + ("<b>both conditions hold</b>; the lead decides on adopting it."
                                               if adopt else "<b>not supported</b>; today's default stays.")]
     degeneracy = pd.concat([search_rows(s, "spread [-]").assign(stage=s.split("_")[1])
                             for s in ("degeneracy_screen", "degeneracy_full")])

@@ -14,7 +14,7 @@ pending claim counted as ``cap``. Lower is better; 0 = every claim reproduced.
 
 Stages: ``screen`` (every candidate, claims that need no tailoring cycles), ``full`` (the best
 screened candidates and today's default, every claim), ``refine`` (a shrunken Sobol cloud around
-the best full candidate, every claim). Validation tables follow issue 9 item 4: held-out score,
+the best full candidate, every claim). Validation tables (paper/model.md §20): held-out score,
 leave-one-figure-out, degeneracy (ties and per-dimension spread), never-reproduced claims.
 
 Pure: mappings and DataFrames in and out, no files.
@@ -589,7 +589,7 @@ def candidates_wide(candidates: pd.DataFrame, long: pd.DataFrame, scores: pd.Dat
 
 
 # ---------------------------------------------------------------------------------------------
-# Honest validation (issue 9 item 4): every table below reads full-fidelity rows only
+# Honest validation (paper/model.md §20): every table below reads full-fidelity rows only
 # ---------------------------------------------------------------------------------------------
 
 VERDICT_RANK = {"reproduced": 0, "qualitatively": 1, "not": 2, "pending": 3}
@@ -756,7 +756,7 @@ def _verdict_rows(scores: pd.DataFrame) -> list[dict]:
             _row("verdict", "held_out_at_least_default", float(held_ok),
                  f"held-out score {best['held_out_score [-]']:.4g} vs default {default['held_out_score [-]']:.4g}"),
             _row("verdict", "adopt", float(fit_better and held_ok and best["candidate"] != DEFAULT_ID),
-                 "both conditions of issue 9 item 6 hold" if fit_better and held_ok else "keep today's default")]
+                 "both adoption conditions hold (paper/model.md §20)" if fit_better and held_ok else "keep today's default")]
     return rows
 
 

@@ -228,7 +228,7 @@ tailoring:
     U: {start: 0.5, stop: 8.0, num: 31}
     outputs: [theta, h, alpha_e]
 
-# The reconstruction search (target `reconstruction_search`, not part of `all`; issue 9): which set
+# The reconstruction search (target `reconstruction_search`, not part of `all`; paper/model.md §20): which set
 # of the unstated assumptions does the paper support? Candidates are drawn by a scrambled Sobol
 # sequence over `dimensions`, screened on the claims that need no tailoring cycles, the best
 # promoted to every claim, then refined around the best (src/aeroservo/search.py).
@@ -290,12 +290,12 @@ reconstruction_search:
       range: [1.0, 300.0]       # omega_ref [rad/s]: 1 = seconds, 50 = omega_h (today), 300 = omega_beta
       scale: log
       aliases: {seconds: 1.0, omega_h: 50.0}   # the assumption's names (omega_h = airfoil.omega_h)
-      source: "Paper: Q = I, R = 1 without units; rates divided by omega_ref and cost over omega_ref t, from seconds to the actuator frequency (issue 9)."
+      source: "Paper: Q = I, R = 1 without units; rates divided by omega_ref and cost over omega_ref t, from seconds to the actuator frequency (paper/model.md §9, §20)."
     body_mass_ratio:
       key: assumptions.body_mass_ratio.value
       range: [0.1, 10.0]
       scale: log
-      source: "Not stated (only the radius of gyration 10); a fuselage/tail ten times lighter to ten times heavier than the wing, as in issue 9's probe."
+      source: "Not stated (only the radius of gyration 10); a fuselage/tail ten times lighter to ten times heavier than the wing (paper/model.md §16.7)."
     actuator_damping:
       key: assumptions.actuator_damping.value
       range: [0.3, 1.0]

@@ -1,4 +1,4 @@
-# The reconstruction search (issue 9): target `reconstruction_search`, not part of `all`.
+# The reconstruction search (paper/model.md §20): target `reconstruction_search`, not part of `all`.
 #
 #   search_candidates  {stage}_candidates.csv: screen = default + Sobol sample; full = default + the
 #                      best screened; refine = a cloud around the best full candidate
@@ -86,7 +86,7 @@ rule search_gather:
 
 
 rule search_outputs:
-    """candidates.csv and summary.csv (the validation of issue 9 item 4)."""
+    """candidates.csv and summary.csv (the validation of paper/model.md §20)."""
     input:
         code=search_src(),
         candidates=[f"{SEARCH}/{stage}_candidates.csv" for stage in STAGES],

@@ -310,7 +310,7 @@ properties:
           U: {$ref: "#/definitions/speed_grid"}
           outputs: {$ref: "#/definitions/outputs"}
   reconstruction_search:
-    description: the reconstruction search (issue 9); dimensions are checked against the config at start-up
+    description: the reconstruction search (paper/model.md §20); dimensions are checked against the config at start-up
     type: object
     additionalProperties: false
     required: [seed, screen_candidates, full_candidates, refinement, candidates_per_chunk, evaluator,
