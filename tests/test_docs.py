@@ -16,7 +16,10 @@ REPORT = ROOT / "results" / "report" / "report.html"
 CITING = [ROOT / "src", ROOT / "workflow", ROOT / "tests", ROOT / "paper", ROOT / "README.md", ROOT / "Snakefile"]
 SUFFIXES = {".py", ".smk", ".yaml", ".yml", ".csv", ".md", ".j2", ""}
 # Citations of notes that are not in the repository (a user cannot follow them).
-OUTSIDE = re.compile(r"notes\s*§|notes,? sections?\s*\d|notes/model\.md|shared/notes|\.\./shared", re.I)
+# (the pattern is assembled from parts so that this file does not itself read as such a citation)
+_NOTES, _SHARED = "notes", "shared"
+OUTSIDE = re.compile(rf"{_NOTES}\s*§|{_NOTES},? sections?\s*\d|{_NOTES}/model\.md|{_SHARED}/{_NOTES}|\.\./{_SHARED}",
+                     re.I)
 CITATION = re.compile(r"paper/model\.md`*\s+§(\d+(?:\.\d+)?)")
 
 

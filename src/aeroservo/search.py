@@ -179,6 +179,17 @@ def deep_merge(base: Mapping, overrides: Mapping) -> dict:
     return out
 
 
+def _assumption_range(config: Mapping, key: str):
+    """``[min, max]`` of the assumption whose value ``key`` sets (``assumptions.<name>.value``), or
+    None: a numeric assumption states its range once, where it is defined."""
+    parts = key.split(".")
+    if len(parts) == 3 and parts[0] == "assumptions" and parts[2] == "value":
+        span = config["assumptions"][parts[1]].get("range")
+        if span is not None:
+            return [span["min"], span["max"]]
+    return None
+
+
 def _parse_dimension(config: Mapping, name: str, spec: Mapping) -> Dimension:
     where = f"reconstruction_search.dimensions.{name}"
     key = spec.get("key")
@@ -186,8 +197,11 @@ def _parse_dimension(config: Mapping, name: str, spec: Mapping) -> Dimension:
         get_key(config, key)
     except (KeyError, AttributeError) as error:
         raise ValueError(f"{where}: unknown key {key!r} ({error.args[0] if error.args else error})") from None
+    if "range" not in spec and "choices" not in spec and _assumption_range(config, key) is not None:
+        spec = {**spec, "range": _assumption_range(config, key)}
     if ("range" in spec) == ("choices" in spec):
-        raise ValueError(f"{where}: give exactly one of `range: [lo, hi]` and `choices: [...]`")
+        raise ValueError(f"{where}: give exactly one of `range: [lo, hi]` and `choices: [...]` "
+                         "(a key assumptions.<name>.value without either takes that assumption's range)")
     if "choices" in spec:
         choices = tuple(spec["choices"])
         if not choices:
@@ -216,7 +230,9 @@ def parse_dimensions(config: Mapping, dimensions: Mapping[str, Mapping]) -> tupl
         The full configuration (every dimension's ``key`` must be in it).
     dimensions : mapping of str to mapping
         Specification by dimension name: ``key``, and either ``range: [lo, hi]`` (optional
-        ``scale``, ``aliases``) or ``choices``; optional ``source``.
+        ``scale``, ``aliases``) or ``choices``; optional ``source``. A dimension on a numeric
+        assumption (``assumptions.<name>.value``) without either takes that assumption's
+        ``range``.
 
     Raises
     ------

@@ -283,27 +283,26 @@ reconstruction_search:
     pinned_spread: 0.34       # a dimension whose tied values span at most this is pinned [-]
     top: 5                    # candidates listed in the summary
   # Each dimension: a config key path and either `range: [lo, hi]` with `scale: linear|log` or
-  # `choices: [...]`, and the `source` of that range. Add one here to search it.
+  # `choices: [...]`, and the `source` of that range; a numeric assumption's value
+  # (assumptions.<name>.value) takes the assumption's own `range` when none is given here.
+  # Add one here to search it.
   dimensions:
     lqr_weighting:
       key: assumptions.lqr_weighting.value
-      range: [1.0, 300.0]       # omega_ref [rad/s]: 1 = seconds, 50 = omega_h (today), 300 = omega_beta
+      # range: the assumption's own, omega_ref 1 (seconds) to 300 rad/s (omega_beta); 50 = omega_h (today)
       scale: log
       aliases: {seconds: 1.0, omega_h: 50.0}   # the assumption's names (omega_h = airfoil.omega_h)
       source: "Paper: Q = I, R = 1 without units; rates divided by omega_ref and cost over omega_ref t, from seconds to the actuator frequency (paper/model.md §9, §20)."
     body_mass_ratio:
       key: assumptions.body_mass_ratio.value
-      range: [0.1, 10.0]
       scale: log
       source: "Not stated (only the radius of gyration 10); a fuselage/tail ten times lighter to ten times heavier than the wing (paper/model.md §16.7)."
     actuator_damping:
       key: assumptions.actuator_damping.value
-      range: [0.3, 1.0]
       scale: linear
       source: "Not stated (Eq. 5 fixes only 300 rad/s); lightly damped to critically damped, the span of assumptions.actuator_damping."
     x_beta:
       key: assumptions.x_beta.value
-      range: [-0.05, 0.05]
       scale: linear
       source: "Karpel's -0.025 and the secondary +0.025, doubled either way: sign and size are both open."
     flap_states_weighted:
