@@ -153,3 +153,36 @@ def test_the_readme_states_the_committed_search_answer():
     assert adopt, "results/reference/search/summary.csv has no verdict,adopt row"
     says_stay = "**the defaults stay.**" in (ROOT / "README.md").read_text()
     assert says_stay == (adopt.group(1) == "0"), "README and the committed search summary disagree"
+
+
+README = ROOT / "README.md"
+README_LIMIT_BYTES = 12_000  # a quick start a newcomer reads in ten minutes; reference goes to workflow/README.md
+# A citation of a README section, e.g. (README, "Verify a rebuild") or `workflow/README.md`, "Speed".
+README_SECTION = re.compile(r"(workflow/)?README(?:\.md)?`?, [\"']([^\"']+)[\"']")
+
+
+def test_the_readme_stays_a_quick_start():
+    size = len(README.read_bytes())
+    assert size < README_LIMIT_BYTES, (f"README.md is {size} bytes (limit {README_LIMIT_BYTES}): move reference "
+                                       "detail to workflow/README.md or paper/model.md and link to it")
+
+
+def test_every_cited_readme_section_exists():
+    """A moved README section must take its citations (code, CI, docs) with it."""
+    sources = list(_text_files()) + [ROOT / ".ci" / "run"]
+    bad = []
+    for path in sources:
+        for workflow, name in README_SECTION.findall(path.read_text(errors="replace")):
+            target = ROOT / "workflow" / "README.md" if workflow else README
+            text = target.read_text()
+            if not re.search(rf"^#+ {re.escape(name)}$|^{re.escape(name)}:$", text, flags=re.M):
+                bad.append(f"{path.relative_to(ROOT)} cites {target.relative_to(ROOT)}, {name!r}")
+    assert not bad, "no such heading (or 'name:' line):\n" + "\n".join(bad)
+
+
+def test_the_readme_records_the_forced_rebuild_before_and_after():
+    """Issue 11 asks the README to record the forced-rebuild time before and after the speed-ups."""
+    speed = README.read_text().split("\n## Speed\n", 1)[1].split("\n## ", 1)[0]
+    assert "--forceall" in speed
+    for when in ("before", "after"):
+        assert re.search(rf"^- {when}\b.*\d s wall", speed, flags=re.M), f"README, Speed: no '{when}' wall time"
