@@ -58,7 +58,7 @@ figures:
       and along a band from a_e = −0.45 to 0 at U_des 7 to 8, where unstable modes are close to
       uncontrollable.
     claims: [fig03_peak_elastic, fig03_ridge_7_8]
-    rules: [cost_grid_chunk, cost_grid, figures_paper]
+    rules: [cost_grid, figures_paper]
     src: [aeroservo.control.cost_grid, aeroservo.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
     data: [results/data/fig03_cost.csv, results/data/fig03_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
@@ -89,7 +89,7 @@ figures:
       second high-cost region changes character (zeros near divergence poles, shown only in the
       authors' report). J is low near a_e = 0 and everywhere at U_des = 5.5.
     claims: [fig05_peak_elastic, fig05_second_region_divergence, fig05_low_cost_near_midchord, fig05_udes55_low]
-    rules: [cost_grid_chunk, cost_grid, figures_paper]
+    rules: [cost_grid, figures_paper]
     src: [aeroservo.control.cost_grid, aeroservo.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
     data: [results/data/fig05_cost.csv, results/data/fig05_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
@@ -109,7 +109,7 @@ figures:
       sufficient measure for integrated design.
     claims: [fig06_envelope_extended, fig06_cl_divergence_below_ol, fig06_stable_at_design_speed,
              fig06_other_design_speeds, fig06_forward_little_benefit]
-    rules: [airfoil_open_loop_boundaries, airfoil_closed_loop_boundaries, airfoil_exact_flutter, figures_paper]
+    rules: [airfoil_boundaries_paper, figures_paper]
     src: [aeroservo.control.closed_loop_boundaries, aeroservo.control.lqr_design, aeroservo.stability.boundaries_table,
           aeroservo.flutter.exact_flutter_table, aeroservo.plots.envelope_plot]
     data: [results/data/fig06_open_loop_boundaries.csv, results/data/fig06_closed_loop_udes6.0_boundaries.csv,
@@ -159,7 +159,7 @@ figures:
     paper: >
       The final design balances two different flutter modes.
     claims: [fig09_final_two_flutter_modes]
-    rules: [airfoil_root_locus, figures_paper]
+    rules: [airfoil_tailoring, figures_paper]
     src: [aeroservo.control.closed_loop_root_locus, aeroservo.control.design_law, aeroservo.plots.root_locus_plot]
     data: [results/data/fig09_root_locus.csv]
     not_built: the tailoring rules did not run
@@ -206,7 +206,7 @@ figures:
       open-loop flutter speed is even lower, but the zeros have moved away from the flutter poles:
       better controllability.
     claims: [fig12_modified_structure, fig12_open_loop_flutter_lowered, fig12_zeros_separated]
-    rules: [aircraft_modified_pole_zero, figures_paper]
+    rules: [aircraft_tailoring, figures_paper]
     src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
     data: [results/data/fig12_poles_zeros.csv]
     not_built: the tailoring rules did not run
@@ -221,7 +221,7 @@ figures:
       near uncontrollability; the final design balances flutter at U = 7.04 against a "hump"
       flutter mode near U = 5.
     claims: [fig13_initial_divergence_4_5, fig13_final_flutter_7_04, fig13_hump_near_5]
-    rules: [aircraft_root_locus, figures_paper]
+    rules: [aircraft_tailoring, figures_paper]
     src: [aeroservo.control.closed_loop_root_locus, aeroservo.control.design_law, aeroservo.plots.root_locus_plot]
     data: [results/data/fig13_root_locus.csv, results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run

@@ -63,16 +63,16 @@ CLOSED_LOOP_A_E = "  U_des: [6.0, 5.5, 6.5]\n  a_e: {start: -0.6, stop: 0.2, num
 
 @pytest.mark.parametrize("old, new, needle", [
     (COST_AIRFOIL, COST_AIRFOIL.replace("num: 81", "num: 41.0"), "cost_grid.airfoil.a_e.num: 41.0 is not of type 'integer'"),
-    ("chunks: 2\n\n# Fig. 6", "chunks: 3.0\n\n# Fig. 6", "cost_grid.airfoil.chunks: 3.0 is not of type 'integer'"),
+    ("chunks: 1\n\n# Fig. 6", "chunks: 3.0\n\n# Fig. 6", "cost_grid.airfoil.chunks: 3.0 is not of type 'integer'"),
     (CLOSED_LOOP_A_E, CLOSED_LOOP_A_E.replace("num: 81", "num: 81.0"), "closed_loop.a_e.num: 81.0"),
     ("alpha_e: 0.1745", "alpha_e: .nan", "control.X0.alpha_e = nan: every number must be finite"),
     ("mu: 40.0", "mu: .inf", "airfoil.mu = inf"),
     ("alternatives: [0.3, 1.0]", "alternatives: [0.3, .nan]", "assumptions.actuator_damping.alternatives.1 = nan"),
     ("Q: {}", "Q: {phi: 2.0}", "'phi' is not one of ['theta', 'h'"),
-    ("U_des: {start: 1.0, stop: 10.0, num: 81}\n    chunks: 2\n\n# Fig. 6",
-     "U_des: {start: 1.0, stop: 1.0, num: 81}\n    chunks: 2\n\n# Fig. 6", "cost_grid.airfoil.U_des: start == stop"),
+    ("U_des: {start: 1.0, stop: 10.0, num: 81}\n    chunks: 1\n\n# Fig. 6",
+     "U_des: {start: 1.0, stop: 1.0, num: 81}\n    chunks: 1\n\n# Fig. 6", "cost_grid.airfoil.U_des: start == stop"),
     (COST_AIRFOIL, COST_AIRFOIL.replace("num: 81", "num: 1"), "cost_grid.airfoil.a_e.num: 1 is less than the minimum of 2"),
-    ("chunks: 2\n\n# Fig. 6", "chunks: 82\n\n# Fig. 6", "cost_grid.airfoil.chunks = 82: more chunks than shear-centre rows"),
+    ("chunks: 1\n\n# Fig. 6", "chunks: 82\n\n# Fig. 6", "cost_grid.airfoil.chunks = 82: more chunks than shear-centre rows"),
     ("U_des: [6.0, 5.5, 6.5]", "U_des: [6.0, 6.00, 5.5]", "closed_loop.U_des: [6.0, 6.0, 5.5] has non-unique elements"),
     ("schematic:\n  tail_ratio: 1.0", "schematic:\n  tail_ratio: -1.0", "schematic.tail_ratio: -1.0 is less than the minimum of 0"),
 ])

@@ -74,7 +74,7 @@ def test_lint_is_clean():
 def test_a_dry_run_plans_every_figure():
     result = _run(ROOT, "-n", "--forceall")
     assert result.returncode == 0, result.stderr
-    for rule in ("fig01", "figures_paper", "aircraft_open_loop_boundaries", "airfoil_open_loop_boundaries"):
+    for rule in ("fig01", "figures_paper", "aircraft_open_loop_boundaries", "airfoil_boundaries_paper"):
         assert rule in result.stdout
 
 
@@ -95,21 +95,24 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
     # the report embeds every figure and shows the claims and the verification of the data
     # one figure job per study draws all its figures but Fig. 1
     study_figures = {"figures_paper", "figures_heavy_wing", "figures_seconds_weighting"}
-    figure_rules = study_figures | {"assumption_sweep_figure", "report"}
-    tailoring_products = {"airfoil_tailoring", "aircraft_tailoring", "airfoil_root_locus", "aircraft_root_locus",
-                          "aircraft_modified_pole_zero", "airfoil_pole_zero",
+    # the sweep's figure is drawn by the job that writes the sweep's table, which verify_data reads
+    figure_rules = study_figures | {"assumption_sweep", "verify_data", "report"}
+    # each tailoring job also writes its root loci (and the aircraft's, its final poles and zeros)
+    tailoring_products = {"airfoil_tailoring", "aircraft_tailoring", "airfoil_pole_zero",
                           "figures_paper", "figures_seconds_weighting",
                           # the sweeps module imports tailoring: the assumption variants and the weighting study
-                          "assumption_variants_1of2", "assumption_variants_2of2", "assumption_sweep", "assumption_sweep_figure", "lqr_weighting_study",
+                          "assumption_variants_1of2", "assumption_variants_2of2", "assumption_sweep", "lqr_weighting_study",
                           "claims", "verify_data", "report"}
+    boundaries = {f"airfoil_boundaries_{name}" for name in ("paper", "heavy_wing", "seconds_weighting")}
     cases = {
         "plots.py": figure_rules,
         "schematic.py": {"fig01", "verify_data", "report"},
         "tailoring.py": tailoring_products,
         "claims.py": {"claims", "report"},
         "rulegraph.py": {"rulegraph", "report"},
-        # the oracle's table beside Fig. 6's open-loop curves
-        "flutter.py": {"airfoil_exact_flutter", *study_figures, "verify_data", "report"},
+        # the oracle's table beside Fig. 6's open-loop curves, written by the job of Fig. 6's tables
+        # (which the claims read)
+        "flutter.py": {*boundaries, *study_figures, "claims", "verify_data", "report"},
     }
     for module, expected in cases.items():
         path = project / "src" / "aeroservo" / module

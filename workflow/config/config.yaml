@@ -147,16 +147,17 @@ control:
 # Figs. 3 and 5: J over shear-centre position and design airspeed.
 cost_grid:
   # `chunks` splits the a_e rows into that many jobs, gathered into one file; the result is
-  # bitwise identical for any number of chunks (each row is solved on its own).
+  # bitwise identical for any number of chunks (each row is solved on its own). One chunk is solved
+  # by the gathering job itself: a grid is ~0.5 s of work, a chunk job ~0.8 s of start-up.
   aircraft:                # Fig. 3: no tail, x_bar = 5
     tail_ratio: 0.0
     a_e: {start: -0.6, stop: 0.2, num: 81}
     U_des: {start: 1.0, stop: 10.0, num: 81}
-    chunks: 2
+    chunks: 1
   airfoil:                 # Fig. 5
     a_e: {start: -0.6, stop: 0.2, num: 81}
     U_des: {start: 1.0, stop: 10.0, num: 81}
-    chunks: 2
+    chunks: 1
 
 # Fig. 6: the law designed at U_des for each a_e, held fixed as the airspeed varies. The first
 # design speed is the paper's figure (fig06); the others are separate targets (fig06_udes<U>).

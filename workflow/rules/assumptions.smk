@@ -35,11 +35,15 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
 
 
 rule assumption_sweep:
+    """The variants gathered into one table, and its figure (drawn here: a job of its own would spend
+    most of its time starting Python and matplotlib)."""
     input:
-        script_inputs("sweeps"),
+        script_inputs("sweeps", "plots"),
         variants=variant_files(),
     output:
-        "results/data/assumption_sweep.csv",
+        table="results/data/assumption_sweep.csv",
+        png="results/figures/assumption_sweep.png",
+        pdf="results/figures/assumption_sweep.pdf",
     log:
         "results/logs/assumption_sweep.log",
     benchmark:
@@ -48,20 +52,3 @@ rule assumption_sweep:
         ENV
     script:
         "../scripts/assumption_sweep.py"
-
-
-rule assumption_sweep_figure:
-    input:
-        script_inputs("plots"),
-        table="results/data/assumption_sweep.csv",
-    output:
-        png="results/figures/assumption_sweep.png",
-        pdf="results/figures/assumption_sweep.pdf",
-    log:
-        "results/logs/assumption_sweep_figure.log",
-    benchmark:
-        "results/benchmarks/assumption_sweep_figure.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/fig_assumption_sweep.py"

@@ -317,10 +317,13 @@ COST_GRID_MODEL = COST_GRID_FIGURES
 
 
 def cost_grid_chunks(wildcards):
-    """The chunk files a cost grid is gathered from (``cost_grid.<model>.chunks`` of its study)."""
+    """The chunk files a cost grid is gathered from (``cost_grid.<model>.chunks`` of its study);
+    none for one chunk, which the gathering job solves itself."""
     n = STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]][
         "chunks"
     ]
+    if n == 1:
+        return []
     return [
         f"{wildcards.root}/chunks/{wildcards.fig}_cost_chunk{i}of{n}.csv"
         for i in range(1, n + 1)
@@ -329,15 +332,6 @@ def cost_grid_chunks(wildcards):
 
 def closed_loop_udes(root):
     return [udes_label(U) for U in STUDIES[root]["config"]["closed_loop"]["U_des"]]
-
-
-def first_closed_loop_figure(wildcards):
-    """Fig. 6 proper: the closed loop designed at the first configured speed."""
-    udes = closed_loop_udes(wildcards.root)[0]
-    return {
-        ext: f"{wildcards.root}/figures/fig06_udes{udes}.{ext}"
-        for ext in ("png", "pdf")
-    }
 
 
 def figure(name):

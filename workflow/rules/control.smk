@@ -1,9 +1,8 @@
-# LQR control laws and what the paper plots from them: cost grids (Figs. 3, 5), closed-loop
-# boundaries (Fig. 6) and pole-zero migrations (Figs. 4, 8).
+# LQR control laws and what the paper plots from them: cost grids (Figs. 3, 5) and pole-zero
+# migrations (Figs. 4, 8); the closed-loop boundaries (Fig. 6) are in open_loop.smk.
 
 
 wildcard_constraints:
-    udes=r"\d+\.\d+",
     fig=r"fig0[35]",
     chunk=r"\d+",
     n=r"\d+",
@@ -35,7 +34,9 @@ rule cost_grid_chunk:
 
 
 rule cost_grid:
-    """A cost grid gathered from its chunks (Figs. 3, 5), with the model's open-loop boundaries."""
+    """A cost grid (Figs. 3, 5), gathered from its chunks or, with ``chunks: 1``, solved in this
+    job (a chunk job would spend most of its time starting Python), with the model's open-loop
+    boundaries."""
     input:
         script_inputs("products"),
         chunks=cost_grid_chunks,
@@ -48,37 +49,17 @@ rule cost_grid:
         "{root}/benchmarks/cost_grid_{fig}.tsv"
     conda:
         ENV
+    threads: cfg("control", "workers")
     params:
         grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
         model=lambda w: COST_GRID_MODEL[w.fig],
         airfoil=cfg("airfoil"),
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
-        sweep_points=cfg("stability", "sweep_points"),
-    script:
-        "../scripts/cost_grid_gather.py"
-
-
-rule airfoil_closed_loop_boundaries:
-    input:
-        script_inputs("products"),
-    output:
-        crossings="{root}/data/fig06_closed_loop_udes{udes}_crossings.csv",
-        boundaries="{root}/data/fig06_closed_loop_udes{udes}_boundaries.csv",
-    log:
-        "{root}/logs/airfoil_closed_loop_boundaries_udes{udes}.log",
-    benchmark:
-        "{root}/benchmarks/airfoil_closed_loop_boundaries_udes{udes}.tsv"
-    conda:
-        ENV
-    params:
-        grid=cfg("closed_loop"),
-        airfoil=cfg("airfoil"),
-        assumptions=cfg("assumptions"),
         control=cfg("control"),
         sweep_points=cfg("stability", "sweep_points"),
     script:
-        "../scripts/closed_loop_boundaries.py"
+        "../scripts/cost_grid_gather.py"
 
 
 rule aircraft_pole_zero:

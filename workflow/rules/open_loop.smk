@@ -1,5 +1,6 @@
-# Open-loop stability boundaries (no control): Fig. 2 (aircraft) and the open-loop half of Fig. 6,
-# with the exact-Theodorsen flutter speed beside the Jones model's (the approximation's own error).
+# Stability boundaries over a_e: Fig. 2 (the aircraft, open loop) and Fig. 6 (the airfoil, open and
+# closed loop, with the exact-Theodorsen flutter speed beside the Jones model's: the approximation's
+# own error).
 
 
 rule aircraft_open_loop_boundaries:
@@ -24,42 +25,44 @@ rule aircraft_open_loop_boundaries:
         "../scripts/open_loop_boundaries.py"
 
 
-rule airfoil_open_loop_boundaries:
-    input:
-        script_inputs("products"),
-    output:
-        crossings="{root}/data/fig06_open_loop_crossings.csv",
-        boundaries="{root}/data/fig06_open_loop_boundaries.csv",
-    log:
-        "{root}/logs/airfoil_open_loop_boundaries.log",
-    benchmark:
-        "{root}/benchmarks/airfoil_open_loop_boundaries.tsv"
-    conda:
-        ENV
-    params:
-        grid=cfg("open_loop", "airfoil"),
-        airfoil=cfg("airfoil"),
-        assumptions=cfg("assumptions"),
-        sweep_points=cfg("stability", "sweep_points"),
-    script:
-        "../scripts/open_loop_boundaries.py"
+# The airfoil's Fig. 6 tables in one job per study that draws Fig. 6: the open-loop boundaries, the
+# exact-Theodorsen flutter speed beside them, and the closed-loop boundaries at each configured design
+# speed (each a second or less of work: a job of its own spent as long again starting Python). The
+# rule is named after the study, `airfoil_boundaries_<study>` (`airfoil_boundaries_paper` for the paper).
+for _root, _study in STUDIES.items():
+    if f"{_root}/figures/fig06.png" not in study_figures(_root):
+        continue
+    _config = _study["config"]
+    _udes = closed_loop_udes(_root)
 
-
-rule airfoil_exact_flutter:
-    input:
-        script_inputs("flutter", "cases"),
-        open_boundaries="{root}/data/fig06_open_loop_boundaries.csv",
-    output:
-        "{root}/data/fig06_exact_flutter.csv",
-    log:
-        "{root}/logs/airfoil_exact_flutter.log",
-    benchmark:
-        "{root}/benchmarks/airfoil_exact_flutter.tsv"
-    conda:
-        ENV
-    params:
-        U_max=cfg("open_loop", "airfoil", "U_max"),
-        airfoil=cfg("airfoil"),
-        assumptions=cfg("assumptions"),
-    script:
-        "../scripts/exact_flutter.py"
+    rule:
+        name:
+            f"airfoil_boundaries_{_study['name']}"
+        input:
+            script_inputs("products", "flutter", "cases"),
+        output:
+            open_crossings=f"{_root}/data/fig06_open_loop_crossings.csv",
+            open_boundaries=f"{_root}/data/fig06_open_loop_boundaries.csv",
+            exact_flutter=f"{_root}/data/fig06_exact_flutter.csv",
+            closed=[
+                f"{_root}/data/fig06_closed_loop_udes{udes}_{table}.csv"
+                for udes in _udes
+                for table in ("crossings", "boundaries")
+            ],
+        log:
+            f"{_root}/logs/airfoil_boundaries.log",
+        benchmark:
+            f"{_root}/benchmarks/airfoil_boundaries.tsv"
+        conda:
+            ENV
+        params:
+            open_grid=_config["open_loop"]["airfoil"],
+            closed_grid=_config["closed_loop"],
+            # the design speeds as their file names carry them, in the order of `closed`
+            U_des=[float(udes) for udes in _udes],
+            airfoil=_config["airfoil"],
+            assumptions=_config["assumptions"],
+            control=_config["control"],
+            sweep_points=_config["stability"]["sweep_points"],
+        script:
+            "../scripts/airfoil_boundaries.py"

@@ -116,7 +116,7 @@ def file_sha256(path) -> str:
 def provenance_path(snakemake) -> Path:
     """``results/provenance/<rule>.json``.
 
-    Wildcard values are appended for wildcard rules (``airfoil_closed_loop_boundaries_udes6.0.json``)
+    Wildcard values are appended for wildcard rules (``cost_grid_chunk_chunk1_figfig05_n2.json``)
     so that their jobs do not overwrite each other; a ``root`` wildcard (the output tree of a
     study, e.g. ``results/studies/<name>``) chooses the directory instead:
     ``<root>/provenance/<rule>....json``.

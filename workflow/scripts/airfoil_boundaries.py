@@ -1,0 +1,42 @@
+"""Adapter: the airfoil's Fig. 6 tables (rule ``airfoil_boundaries_<study>``): open-loop boundaries vs
+a_e, the exact-Theodorsen flutter speed beside them, and the closed-loop boundaries with the law
+designed at each U_des held fixed.
+
+The exact flutter table is computed from the open-loop boundaries as written (read back from their
+file), so its numbers are those a job of its own would compute from them.
+"""
+import pandas as pd
+
+import adapter
+from aeroservo.cases import airfoil_from_config
+from aeroservo.flutter import exact_flutter_table
+from aeroservo.products import closed_loop_tables, open_loop_tables
+
+log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
+p = snakemake.params  # noqa: F821
+out = snakemake.output  # noqa: F821
+
+crossings, summary = open_loop_tables(p.open_grid, p.airfoil, p.assumptions, sweep_points=p.sweep_points)
+bad = summary[~summary["consistent"]]
+if len(bad):
+    log.warning("%d cases whose crossings disagree with the unstable-count sweep:\n%s", len(bad), bad)
+log.info("open loop: %d models, %d crossings", len(summary), len(crossings))
+adapter.write_csv(crossings, out.open_crossings)
+adapter.write_csv(summary, out.open_boundaries)
+
+jones = pd.read_csv(out.open_boundaries)
+table = exact_flutter_table(airfoil_from_config(p.airfoil, p.assumptions), jones, p.open_grid["U_max"])
+log.info("exact flutter: %d a_e values; status counts %s; max |difference| %.6g", len(table),
+         table["status"].value_counts().to_dict(), table["difference [-]"].abs().max())
+adapter.write_csv(table, out.exact_flutter)
+
+if len(out.closed) != 2 * len(p.U_des):
+    raise ValueError(f"{len(p.U_des)} design speeds for {len(out.closed)} closed-loop files")
+for i, U_des in enumerate(p.U_des):
+    crossings, summary = closed_loop_tables(p.closed_grid, p.airfoil, p.assumptions, p.control, U_des,
+                                            sweep_points=p.sweep_points)
+    bad = summary[summary["lqr_status"] != "ok"]
+    log.info("closed loop, U_des = %g: %d designs, %d crossings; statuses other than ok:\n%s", U_des, len(summary),
+             len(crossings), bad[["a_e [-]", "lqr_status"]].to_string())
+    adapter.write_csv(crossings, out.closed[2 * i])
+    adapter.write_csv(summary, out.closed[2 * i + 1])
