@@ -14,7 +14,7 @@ from aeroservo.cases import airfoil_from_config, aircraft_from_config, control_s
 from aeroservo.control import cost_grid
 from aeroservo.models import Aircraft
 from aeroservo.tailoring import validate_settings
-from aeroservo.products import udes_label
+from aeroservo.contracts import udes_label
 from config_checks import ConfigError, config_errors, load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -5,8 +5,9 @@ import pytest
 import yaml
 
 from aeroservo import claims, evaluation
-from aeroservo.contracts import (DATA_FILES, check_data_file, find_speed_column, format_crossings,
-                                 parse_crossings, speed_column, speed_columns, unstable_step)
+from aeroservo.contracts import (CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id,
+                                 find_speed_column, format_crossings, parse_crossings, speed_column, speed_columns,
+                                 udes_label, unstable_step)
 from aeroservo.stability import Crossing
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
@@ -68,27 +69,38 @@ def test_unstable_step():
         unstable_step("flutter", "up")
 
 
-def test_check_data_file():
-    assert check_data_file("fig02_crossings.csv") == "fig02_crossings.csv"
-    assert check_data_file("fig06_closed_loop_udes6.25_boundaries.csv")
-    for bad in ("fig02_crossing.csv", "fig06_closed_loop_udes_boundaries.csv", "fig02_crossings"):
-        with pytest.raises(ValueError, match="data file"):
-            check_data_file(bad)
-    assert len(set(DATA_FILES)) == len(DATA_FILES)
+def test_check_table_id():
+    assert check_table_id("fig02_crossings") == "fig02_crossings"
+    assert check_table_id("fig06_closed_loop_udes6.25_boundaries")
+    for bad in ("fig02_crossing", "fig06_closed_loop_udes_boundaries", "fig02_crossings.csv"):
+        with pytest.raises(ValueError, match="table id"):
+            check_table_id(bad)
+    assert len(set(TABLE_IDS)) == len(TABLE_IDS)
 
 
-def test_every_claim_reads_a_declared_data_file():
-    for name in claims.source_files():
-        check_data_file(name)
+def test_closed_loop_table_ids_carry_the_design_speed_label():
+    assert closed_loop_table_id(6, "crossings") == "fig06_closed_loop_udes6.0_crossings"
+    assert closed_loop_table_id(6.25, "boundaries") == "fig06_closed_loop_udes6.25_boundaries"
+    for U in (5.5, 6.0, 6.25, 1e-3):
+        for table in CLOSED_LOOP_TABLES:
+            check_table_id(closed_loop_table_id(U, table))
+    assert udes_label(6) == "6.0" and udes_label(0.1 + 0.2) == "0.30000000000000004"
+    with pytest.raises(ValueError, match="closed-loop table = 'poles'"):
+        closed_loop_table_id(6.0, "poles")
 
 
-def test_the_in_process_tables_are_declared_data_files():
+def test_every_claim_reads_a_declared_table():
+    for name in claims.source_tables():
+        check_table_id(name)
+
+
+def test_the_in_process_tables_are_declared_tables():
     for name in evaluation.tables_at(CONFIG, "full"):
-        check_data_file(name)
+        check_table_id(name)
 
 
-def test_a_claim_on_an_undeclared_file_is_refused():
+def test_a_claim_on_an_undeclared_table_is_refused():
     before = dict(claims.CLAIMS)
-    with pytest.raises(ValueError, match="fig02_crossing.csv"):
-        claims._claim("test_typo", "fig02", "fig02_crossing.csv")(lambda data, context: None)
+    with pytest.raises(ValueError, match="fig02_crossing'"):
+        claims._claim("test_typo", "fig02", "fig02_crossing")(lambda data, context: None)
     assert claims.CLAIMS == before

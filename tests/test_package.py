@@ -82,6 +82,33 @@ def test_no_module_uses_another_modules_private_names():
     assert found == KNOWN_PRIVATE_USES
 
 
+# The package's one I/O command may name its reference folder's files; every other module speaks of
+# table ids (aeroservo.contracts), and the workflow alone says which file holds a table.
+FILE_NAMING_MODULES = {"cli.py"}
+
+
+def _csv_literals(source: str) -> list[tuple[int, str]]:
+    """``(line, text)`` of every string constant naming a ``.csv`` file, docstrings (bare string
+    statements) aside; the parts of an f-string are constants too."""
+    tree = ast.parse(source)
+    docstrings = {id(node.value) for node in ast.walk(tree)
+                  if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant)}
+    return [(node.lineno, node.value) for node in ast.walk(tree)
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and ".csv" in node.value
+            and id(node) not in docstrings]
+
+
+def test_the_csv_finder_sees_code_and_skips_docstrings():
+    source = '"""Reads ``x.csv``."""\ndef f(u):\n    """``y.csv``"""\n    return f"fig06_{u}.csv", "a.csv"\n'
+    assert sorted(text for _, text in _csv_literals(source)) == [".csv", "a.csv"]
+
+
+def test_no_data_file_name_in_src_outside_the_command():
+    found = {(path.name, line, text) for path in (ROOT / "src" / "aeroservo").glob("*.py")
+             if path.name not in FILE_NAMING_MODULES for line, text in _csv_literals(path.read_text())}
+    assert not found, f"file names in src (use a table id of aeroservo.contracts): {sorted(found)}"
+
+
 def test_unknown_attribute_names_itself():
     with pytest.raises(AttributeError, match="no attribute 'Airfoyl'"):
         aeroservo.Airfoyl  # noqa: B018

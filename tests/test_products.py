@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
+import adapter
 from aeroservo import claims, evaluation, products
 from aeroservo.verify import compare_table, report_passed, validate_tolerances
 
@@ -27,12 +28,13 @@ def _as_written(frame: pd.DataFrame) -> pd.DataFrame:
     return pd.read_csv(buffer, float_precision="round_trip")
 
 
-def _reference(name: str) -> pd.DataFrame:
-    return pd.read_csv(REFERENCE / "data" / name, float_precision="round_trip")
+def _reference(table: str) -> pd.DataFrame:
+    return pd.read_csv(adapter.data_path(REFERENCE, table), float_precision="round_trip")
 
 
-def _assert_matches(name: str, rebuilt: pd.DataFrame, reference: pd.DataFrame) -> None:
-    report = compare_table(name, _as_written(rebuilt), reference.reset_index(drop=True), TOLERANCES)
+def _assert_matches(table: str, rebuilt: pd.DataFrame, reference: pd.DataFrame) -> None:
+    file = Path(adapter.data_path(REFERENCE, table)).name  # the tolerance table names files
+    report = compare_table(file, _as_written(rebuilt), reference.reset_index(drop=True), TOLERANCES)
     assert report_passed(report), report[report["status"] != "pass"].to_string()
 
 
@@ -61,7 +63,7 @@ def test_screen_makes_the_screen_tables_only(screen):
     assert not set(screen) & set(evaluation.FINAL_DESIGN_TABLES)
     for name in evaluation.HISTORY_TABLES.values():
         assert list(screen[name]["cycle"]) == [0] and screen[name]["stop_reason"].iloc[0] == "max_cycles"
-    assert len(screen["fig03_cost.csv"]) == 11 * 11  # grid sizes come from the config
+    assert len(screen["fig03_cost"]) == 11 * 11  # grid sizes come from the config
 
 
 def test_screen_decides_every_screen_claim(screen):
@@ -74,9 +76,9 @@ def test_cost_grid_rows_match_the_reference():
     rows = [0, 40, 80]
     frame = products.cost_grid_table(CONFIG["cost_grid"]["airfoil"], "airfoil", CONFIG["airfoil"], None,
                                      CONFIG["assumptions"], CONFIG["control"], rows=rows)
-    reference = _reference("fig05_cost.csv")
+    reference = _reference("fig05_cost")
     a_e = products.grid_values(CONFIG["cost_grid"]["airfoil"]["a_e"])[rows]
-    _assert_matches("fig05_cost.csv", frame, reference[np.isin(reference["a_e [-]"], a_e)])
+    _assert_matches("fig05_cost", frame, reference[np.isin(reference["a_e [-]"], a_e)])
 
 
 def test_initial_design_row_matches_the_reference_history():
@@ -93,8 +95,8 @@ def test_initial_design_row_matches_the_reference_history():
 def test_open_loop_airfoil_matches_the_reference():
     crossings, boundaries = products.open_loop_tables(CONFIG["open_loop"]["airfoil"], CONFIG["airfoil"],
                                                       CONFIG["assumptions"])
-    _assert_matches("fig06_open_loop_crossings.csv", crossings, _reference("fig06_open_loop_crossings.csv"))
-    _assert_matches("fig06_open_loop_boundaries.csv", boundaries, _reference("fig06_open_loop_boundaries.csv"))
+    _assert_matches("fig06_open_loop_crossings", crossings, _reference("fig06_open_loop_crossings"))
+    _assert_matches("fig06_open_loop_boundaries", boundaries, _reference("fig06_open_loop_boundaries"))
 
 
 def test_bad_fidelity_is_named():
@@ -105,6 +107,6 @@ def test_bad_fidelity_is_named():
 @pytest.mark.slow
 def test_full_tables_reproduce_the_references():
     tables = evaluation.claim_tables(CONFIG, "full")
-    assert set(tables) == set(evaluation.tables_at(CONFIG, "full")) >= set(claims.source_files())
+    assert set(tables) == set(evaluation.tables_at(CONFIG, "full")) >= set(claims.source_tables())
     for name, frame in tables.items():
         _assert_matches(name, frame, _reference(name))

@@ -45,8 +45,8 @@ def _figures():
 
 def _data():
     directory = ROOT / "results" / "data"
-    return {name: pd.read_csv(directory / name, float_precision="round_trip")
-            for name in claims.source_files() if (directory / name).exists()}
+    paths = {table: Path(adapter.data_path(directory.parent, table)) for table in claims.source_tables()}
+    return {table: pd.read_csv(path, float_precision="round_trip") for table, path in paths.items() if path.exists()}
 
 
 # --- claims -------------------------------------------------------------------------------------
@@ -65,23 +65,32 @@ def test_without_data_every_claim_is_pending_and_names_its_files():
     result = claims.evaluate_claims(_paper_claims(), {}, CONTEXT)
     assert (result["verdict"] == "pending").all()
     for row in result.itertuples():
-        assert all(name in row.evidence for name in row.source_file.split("; "))
+        assert all(table in row.evidence for table in claims.named_tables(row.source_file))
+
+
+def test_a_source_file_names_tables_by_their_stems():
+    assert claims.named_tables("fig03_cost.csv; fig06_closed_loop_udes6.0_crossings.csv") == [
+        "fig03_cost", "fig06_closed_loop_udes6.0_crossings"]
+    table = _paper_claims()
+    table.loc[0, "source_file"] = "fig02_boundaries.csv"
+    with pytest.raises(ValueError, match=f"claim {table.loc[0, 'id']}: source_file"):
+        claims.evaluate_claims(table, {}, CONTEXT)
 
 
 def test_a_missing_history_makes_only_its_claims_pending():
     data = _data()
-    missing = [name for name in claims.source_files() if name not in data]
+    missing = [name for name in claims.source_tables() if name not in data]
     if missing:
-        _require(ROOT / "results" / "data" / missing[0])
-    data.pop("fig07_airfoil_history.csv")
+        _require(Path(adapter.data_path(ROOT / "results", missing[0])))
+    data.pop("fig07_airfoil_history")
     result = claims.evaluate_claims(_paper_claims(), data, CONTEXT).set_index("id")
-    needs = {cid for cid, c in claims.CLAIMS.items() if "fig07_airfoil_history.csv" in c.sources}
+    needs = {cid for cid, c in claims.CLAIMS.items() if "fig07_airfoil_history" in c.sources}
     assert (result.loc[sorted(needs), "verdict"] == "pending").all()
     assert (result.drop(index=sorted(needs))["verdict"] != "pending").all()
 
 
 def test_a_check_reports_the_table_it_cannot_read():
-    broken = {name: pd.DataFrame({"x": [1.0]}) for name in claims.source_files()}
+    broken = {name: pd.DataFrame({"x": [1.0]}) for name in claims.source_tables()}
     with pytest.raises(ValueError, match="claim fig02_bff_suppressed"):
         claims.check_claim("fig02_bff_suppressed", broken, CONTEXT)
 
@@ -93,7 +102,7 @@ def test_a_synthetic_history_gets_the_paper_verdicts():
     objective = [7, 7, 7, 8, 8, 7, 7, 9, 9, 9, 9, 9]
     history = pd.DataFrame({"cycle": cycles, "a_e": a_e, "U_des": [6.0, 5.8] + [5.9] * 9 + [6.02],
                             "objective_U [-]": objective, "F_s(U=9) [-]": [0.5] * 12})
-    data = {"fig07_airfoil_history.csv": history}
+    data = {"fig07_airfoil_history": history}
     verdicts = {cid: claims.check_claim(cid, data, CONTEXT).verdict
                 for cid in ("fig07_initial_objective", "fig07_first_step", "fig07_second_flutter_mode",
                             "fig07_stable_7_8_by_cycle_7", "fig07_9_unreachable", "fig07_stopped_cycle_11",

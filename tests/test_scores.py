@@ -7,18 +7,20 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+import adapter
 from aeroservo import claims
 from aeroservo.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
 from aeroservo.ridges import ridge_speed
 
 ROOT = Path(__file__).resolve().parents[1]
-REFERENCE = ROOT / "results" / "reference" / "data"
+REFERENCE = ROOT / "results" / "reference"
 CONTEXT = {"omega_h": 50.0}
 
 
 @pytest.fixture(scope="module")
 def reference():
-    return {name: pd.read_csv(REFERENCE / name, float_precision="round_trip") for name in claims.source_files()}
+    return {name: pd.read_csv(adapter.data_path(REFERENCE, name), float_precision="round_trip")
+            for name in claims.source_tables()}
 
 
 @pytest.fixture(scope="module")

@@ -3,7 +3,8 @@
 ``paper/claims.csv`` lists every statement the paper makes about its results, in the project's
 own words, with the paper's value and a hand-written explanation of any gap. This module
 computes the project's side of each row: one small function per claim id reads the relevant
-tables (DataFrames keyed by their file name under ``results/data/``) and returns the project's
+tables (DataFrames keyed by their table id, :data:`aeroservo.contracts.TABLE_IDS`; the
+workflow writes each as a file under ``results/data/``) and returns the project's
 value, a verdict and a line of evidence saying how both were obtained.
 
 Verdicts (:data:`VERDICTS`):
@@ -17,7 +18,7 @@ Verdicts (:data:`VERDICTS`):
     the feature is absent or contradicted;
 ``pending``
     a table the check needs is not produced by the pipeline (e.g. a configuration that drops
-    a product). This is the only verdict a missing file gives.
+    a product). This is the only verdict a missing table gives.
 
 Each check also gives a *discrepancy* [-], the claim as a score (:func:`score_claims`), on one
 scale for every check:
@@ -35,13 +36,13 @@ All functions are pure: no file is read or written here (the adapter
 ``workflow/scripts/evaluate_claims.py`` does that), and a check never looks at any table other
 than the ones it declares.
 
-Tailoring histories (``fig07_airfoil_history.csv``, ``fig10_aircraft_history.csv``) are read
+Tailoring histories (tables ``fig07_airfoil_history``, ``fig10_aircraft_history``) are read
 with the columns of :func:`aeroservo.tailoring.tailor`: ``cycle``, one column per design
 parameter (``a_e``, ``U_des``, ``x_bar``, ``Q_theta``, with or without a unit suffix such as
 ``" [-]"``), ``objective_U [-]``, ``F_s(U=<u>) [-]``, ``sigma_max(U=<u>) [1/s]``,
 ``dF_s(U=<u>)/d<name>`` and ``crossings`` (``"flutter onset 7.0400; ..."``), found and read with
 :mod:`aeroservo.contracts`. Row ``cycle = c`` holds the design after ``c`` cycles. Every source a
-claim names must be one of :data:`aeroservo.contracts.DATA_FILES`.
+claim names must be one of :data:`aeroservo.contracts.TABLE_IDS`.
 """
 from __future__ import annotations
 
@@ -49,11 +50,12 @@ import math
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from pathlib import PurePosixPath
 
 import numpy as np
 import pandas as pd
 
-from .contracts import check_data_file, find_speed_column, parse_crossings, unstable_step
+from .contracts import check_table_id, closed_loop_table_id, find_speed_column, parse_crossings, unstable_step
 from .lqr_status import is_usable_lqr_status
 from .ridges import ridge_speed
 
@@ -68,8 +70,9 @@ __all__ = [
     "ClaimCheck",
     "Claim",
     "CLAIMS",
-    "source_files",
+    "source_tables",
     "claims_at",
+    "named_tables",
     "check_claim",
     "evaluate_claims",
     "score_claims",
@@ -162,9 +165,9 @@ class Claim:
     figure : str
         The paper's figure the statement is about (``"fig03"``).
     sources : tuple of str
-        File names under ``results/data/`` the check reads.
+        Ids of the tables the check reads.
     check : callable
-        ``check(data, context) -> ClaimCheck``; ``data`` maps each source name to its table.
+        ``check(data, context) -> ClaimCheck``; ``data`` maps each source id to its table.
     initial_cycle_only : bool
         True when the check reads only cycle 0 of the tailoring histories among its sources
         (the initial design), so a history of one row decides it.
@@ -185,20 +188,20 @@ def _claim(claim_id: str, figure: str, *sources: str, initial_cycle_only: bool =
     def register(function):
         if claim_id in CLAIMS:
             raise ValueError(f"claim id {claim_id!r} registered twice")
-        CLAIMS[claim_id] = Claim(claim_id, figure, tuple(map(check_data_file, sources)), function,
+        CLAIMS[claim_id] = Claim(claim_id, figure, tuple(map(check_table_id, sources)), function,
                                  initial_cycle_only)
         return function
 
     return register
 
 
-def source_files() -> list[str]:
-    """Every data file name any check reads, sorted.
+def source_tables() -> list[str]:
+    """Every table id any check reads, sorted.
 
     Returns
     -------
     list of str
-        Names relative to ``results/data/`` (e.g. ``"fig03_cost.csv"``).
+        Table ids (e.g. ``"fig03_cost"``).
     """
     return sorted({name for claim in CLAIMS.values() for name in claim.sources})
 
@@ -237,10 +240,9 @@ def claims_at(fidelity: str) -> tuple[str, ...]:
 # Small helpers
 # --------------------------------------------------------------------------------------------
 
-AIRFOIL_OPEN = "fig06_open_loop_boundaries.csv"
-AIRFOIL_CLOSED = "fig06_closed_loop_udes{}_boundaries.csv"
-AIRFOIL_HISTORY = "fig07_airfoil_history.csv"
-AIRCRAFT_HISTORY = "fig10_aircraft_history.csv"
+AIRFOIL_OPEN = "fig06_open_loop_boundaries"
+AIRFOIL_HISTORY = "fig07_airfoil_history"
+AIRCRAFT_HISTORY = "fig10_aircraft_history"
 #: Frequencies below this multiple of omega_h are body-freedom (pitch) modes; the elastic
 #: (bending-torsion) flutter of the section is near 1.4 omega_h, the body-freedom flutter
 #: between 0.2 and 0.7 omega_h (Fig. 2 data).
@@ -373,13 +375,13 @@ def _cost_pivot(cost: pd.DataFrame) -> pd.DataFrame:
 # --------------------------------------------------------------------------------------------
 
 
-@_claim("fig02_bff_suppressed", "fig02", "fig02_crossings.csv")
+@_claim("fig02_bff_suppressed", "fig02", "fig02_crossings")
 def fig02_bff_suppressed(data, context) -> ClaimCheck:
     """Body-freedom flutter (onsets below 0.8 omega_h) is present without a tail and vanishes
     as the tail grows. Reproduced if it occurs at every a_e without a tail, the count of a_e
     with it never rises with b_t/b, and none is left at the largest b_t/b; qualitatively if
     the count falls but some remains."""
-    crossings = data["fig02_crossings.csv"]
+    crossings = data["fig02_crossings"]
     omega_h = _omega_h(context)
     flutter = crossings[(crossings["kind"] == "flutter") & (crossings["direction"] == "onset")]
     low = flutter[flutter["frequency [rad/s]"] < BODY_FREEDOM_MAX * omega_h]
@@ -398,15 +400,15 @@ def fig02_bff_suppressed(data, context) -> ClaimCheck:
                       f"flutter onsets below {BODY_FREEDOM_MAX} omega_h in (0, U_max], counted per tail ratio")
 
 
-@_claim("fig02_isolated_airfoil_limit", "fig02", "fig02_boundaries.csv", "fig02_crossings.csv", AIRFOIL_OPEN)
+@_claim("fig02_isolated_airfoil_limit", "fig02", "fig02_boundaries", "fig02_crossings", AIRFOIL_OPEN)
 def fig02_isolated_airfoil_limit(data, context) -> ClaimCheck:
     """With the largest tail the aircraft's boundaries approach the isolated airfoil's.
     Compared where the airfoil is flutter-critical (its flutter below its divergence): the
     aircraft's first elastic flutter onset against the airfoil's flutter speed. Reproduced if
     every such a_e agrees within 2 % and no body-freedom flutter is left; qualitatively if at
     least half do. The divergence speeds (raised by the tail's restoring moment) are reported."""
-    crossings = data["fig02_crossings.csv"]
-    boundaries = data["fig02_boundaries.csv"]
+    crossings = data["fig02_crossings"]
+    boundaries = data["fig02_boundaries"]
     airfoil = data[AIRFOIL_OPEN].set_index("a_e [-]")
     omega_h = _omega_h(context)
     largest = crossings["tail_ratio [-]"].max()
@@ -435,12 +437,12 @@ def fig02_isolated_airfoil_limit(data, context) -> ClaimCheck:
                       discrepancy(verdict, float(rel.max()) / 0.02))
 
 
-@_claim("fig02_aft_lowers_divergence", "fig02", "fig02_boundaries.csv")
+@_claim("fig02_aft_lowers_divergence", "fig02", "fig02_boundaries")
 def fig02_aft_lowers_divergence(data, context) -> ClaimCheck:
     """Moving the shear centre aft acts like wash-in: with a tail (where the aircraft can
     diverge) the divergence speed falls monotonically as a_e increases. Reproduced if it does
     for every tail size with a finite divergence speed."""
-    b = data["fig02_boundaries.csv"]
+    b = data["fig02_boundaries"]
     parts, ok = [], True
     for ratio, rows in b.groupby("tail_ratio [-]"):
         finite = rows[np.isfinite(rows["U_divergence [-]"])].sort_values("a_e [-]")
@@ -482,18 +484,18 @@ def _peak_check(cost, target=(-0.4, 6.0)) -> ClaimCheck:
                       discrepancy(verdict, ratio))
 
 
-@_claim("fig03_peak_elastic", "fig03", "fig03_cost.csv")
+@_claim("fig03_peak_elastic", "fig03", "fig03_cost")
 def fig03_peak_elastic(data, context) -> ClaimCheck:
     """High cost near (a_e, U_des) = (-0.4, 6.0): see :func:`_peak_check` for the thresholds."""
-    return _peak_check(data["fig03_cost.csv"])
+    return _peak_check(data["fig03_cost"])
 
 
-@_claim("fig03_ridge_7_8", "fig03", "fig03_cost.csv")
+@_claim("fig03_ridge_7_8", "fig03", "fig03_cost")
 def fig03_ridge_7_8(data, context) -> ClaimCheck:
     """High cost over a_e in [-0.45, 0] at U_des between 7 and 8. For every grid a_e in that
     range the ridge of J(U_des) above 6.5 is found (:func:`ridge_speed`); reproduced if all lie in
     [7, 8] and each stands at least 1.5 x above the lowest J between 6.5 and the ridge."""
-    p = _cost_pivot(data["fig03_cost.csv"])
+    p = _cost_pivot(data["fig03_cost"])
     p = p.loc[6.5:9.5]
     U = p.index.to_numpy(dtype=float)
     speeds, prominent = {}, True
@@ -518,35 +520,35 @@ def fig03_ridge_7_8(data, context) -> ClaimCheck:
                       discrepancy(verdict, 1 + outside / 0.5))
 
 
-@_claim("fig05_peak_elastic", "fig05", "fig05_cost.csv")
+@_claim("fig05_peak_elastic", "fig05", "fig05_cost")
 def fig05_peak_elastic(data, context) -> ClaimCheck:
     """Without the body pitch freedom the high cost near the classical flutter crossing
     remains: peak near (-0.4, 6.0) as for Fig. 3 (same thresholds)."""
-    return _peak_check(data["fig05_cost.csv"])
+    return _peak_check(data["fig05_cost"])
 
 
-@_claim("fig05_second_region_divergence", "fig05", "fig05_cost.csv", "fig05_open_loop_boundaries.csv")
+@_claim("fig05_second_region_divergence", "fig05", "fig05_cost", "fig05_open_loop_boundaries")
 def fig05_second_region_divergence(data, context) -> ClaimCheck:
     """The airfoil's second high-cost region differs from the aircraft's and lies where the
     open-loop airfoil is already divergent (the paper links it to zeros near divergence
     poles). The highest J with U_des >= 6.5 is located; reproduced if it lies beyond the
     open-loop divergence speed at its a_e and aft of a_e = -0.1 (the aircraft's ridge spans
     -0.6 .. 0)."""
-    p = _cost_pivot(data["fig05_cost.csv"]).loc[6.5:]
+    p = _cost_pivot(data["fig05_cost"]).loc[6.5:]
     i, j = np.unravel_index(np.nanargmax(p.to_numpy()), p.shape)
     a, U, J = float(p.columns[j]), float(p.index[i]), float(p.to_numpy()[i, j])
-    b = data["fig05_open_loop_boundaries.csv"].set_index("a_e [-]")
+    b = data["fig05_open_loop_boundaries"].set_index("a_e [-]")
     U_div = float(b.loc[a, "U_divergence [-]"])
     value = f"highest J above U_des 6.5: {J:.3g} at (a_e, U_des) = ({a:.2f}, {U:.2f}); open-loop divergence there {_f(U_div)}"
     verdict = "reproduced" if U > U_div and a > -0.1 else "qualitatively" if U > U_div else "not"
     return ClaimCheck(value, verdict, "location of the largest J with U_des >= 6.5 vs the open-loop divergence speed")
 
 
-@_claim("fig05_low_cost_near_midchord", "fig05", "fig05_cost.csv")
+@_claim("fig05_low_cost_near_midchord", "fig05", "fig05_cost")
 def fig05_low_cost_near_midchord(data, context) -> ClaimCheck:
     """Near a_e = 0 at U_des = 6, J is relatively low. Reproduced if J at the grid point
     nearest (0, 6) is below the map's median."""
-    cost = data["fig05_cost.csv"]
+    cost = data["fig05_cost"]
     p = _cost_pivot(cost)
     U = _nearest_value(p.index, 6.0)
     a = _nearest_value(p.columns, 0.0)
@@ -557,11 +559,11 @@ def fig05_low_cost_near_midchord(data, context) -> ClaimCheck:
                       "J at the grid point nearest (0, 6) vs the median", discrepancy(verdict, J / median))
 
 
-@_claim("fig05_udes55_low", "fig05", "fig05_cost.csv")
+@_claim("fig05_udes55_low", "fig05", "fig05_cost")
 def fig05_udes55_low(data, context) -> ClaimCheck:
     """Every J on the map is low at U_des = 5.5. Reproduced if the largest J over a_e at the
     grid U_des nearest 5.5 is below the map's median; qualitatively below its 75th percentile."""
-    p = _cost_pivot(data["fig05_cost.csv"])
+    p = _cost_pivot(data["fig05_cost"])
     U = _nearest_value(p.index, 5.5)
     row = p.loc[U]
     values = p.to_numpy()
@@ -578,13 +580,13 @@ def fig05_udes55_low(data, context) -> ClaimCheck:
 # --------------------------------------------------------------------------------------------
 
 
-@_claim("fig04_zeros_cluster_flutter", "fig04", "fig04_poles_zeros.csv")
+@_claim("fig04_zeros_cluster_flutter", "fig04", "fig04_poles_zeros")
 def fig04_zeros_cluster_flutter(data, context) -> ClaimCheck:
     """The theta, h and alpha_e zeros cluster round the elastic flutter pole near U = 6.
     At the grid speed nearest 6, the distance from the elastic pole (upper half plane,
     0.8-3 omega_h, largest real part) to the nearest zero of each channel, in omega_h:
     reproduced if every channel has one within 0.1 omega_h; qualitatively within 0.2."""
-    d = data["fig04_poles_zeros.csv"]
+    d = data["fig04_poles_zeros"]
     omega_h = _omega_h(context)
     at = _at(d, "U [-]", 6.0)
     U = float(at["U [-]"].iloc[0])
@@ -601,13 +603,13 @@ def fig04_zeros_cluster_flutter(data, context) -> ClaimCheck:
                       discrepancy(verdict, ratio))
 
 
-@_claim("fig04_zeros_near_body_freedom", "fig04", "fig04_poles_zeros.csv")
+@_claim("fig04_zeros_near_body_freedom", "fig04", "fig04_poles_zeros")
 def fig04_zeros_near_body_freedom(data, context) -> ClaimCheck:
     """The h and alpha_e zeros also lie close to the body-freedom (pitch) flutter pole. Over
     the speeds where that pole is unstable, the smallest distance from it to each channel's
     nearest zero, relative to the pole's magnitude: reproduced if both channels come within
     20 %; qualitatively if one does."""
-    d = data["fig04_poles_zeros.csv"]
+    d = data["fig04_poles_zeros"]
     omega_h = _omega_h(context)
     best = {"h": (math.inf, math.nan), "alpha_e": (math.inf, math.nan)}
     for U, rows in d.groupby("U [-]"):
@@ -634,9 +636,14 @@ def fig04_zeros_near_body_freedom(data, context) -> ClaimCheck:
 # --------------------------------------------------------------------------------------------
 
 
-def _open_and_closed(data, udes: str) -> pd.DataFrame:
+def _airfoil_closed(U_des: float) -> str:
+    """Id of the airfoil's closed-loop boundaries with the law designed at ``U_des`` [-]."""
+    return closed_loop_table_id(U_des, "boundaries")
+
+
+def _open_and_closed(data, U_des: float) -> pd.DataFrame:
     o = data[AIRFOIL_OPEN]
-    c = data[AIRFOIL_CLOSED.format(udes)]
+    c = data[_airfoil_closed(U_des)]
     return c.merge(o, on="a_e [-]", suffixes=("_cl", "_ol"))
 
 
@@ -651,12 +658,12 @@ def _runs(values: np.ndarray, grid: np.ndarray) -> list[tuple[float, float, int]
     return runs
 
 
-@_claim("fig06_envelope_extended", "fig06", AIRFOIL_OPEN, AIRFOIL_CLOSED.format("6.0"))
+@_claim("fig06_envelope_extended", "fig06", AIRFOIL_OPEN, _airfoil_closed(6.0))
 def fig06_envelope_extended(data, context) -> ClaimCheck:
     """Over a range of a_e the law designed at 6 raises the speed up to which the airfoil is
     stable (by more than 0.05, as in the weighting study). Reproduced if there is a contiguous
     range of at least 5 grid points; qualitatively if only isolated points."""
-    m = _open_and_closed(data, "6.0")
+    m = _open_and_closed(data, 6.0)
     gain = m["stable_up_to [-]_cl"] - m["stable_up_to [-]_ol"]
     ext = m.loc[gain > 0.05, "a_e [-]"].to_numpy()
     if not ext.size:
@@ -674,8 +681,8 @@ def fig06_envelope_extended(data, context) -> ClaimCheck:
                       discrepancy(verdict, 5 / longest))
 
 
-def _divergence_near_midchord(data, udes: str):
-    m = _open_and_closed(data, udes)
+def _divergence_near_midchord(data, U_des: float):
+    m = _open_and_closed(data, U_des)
     near = m[(m["a_e [-]"] >= -0.1 - 1e-9) & (m["a_e [-]"] <= 0.1 + 1e-9)]
     zero = _at(m, "a_e [-]", 0.0).iloc[0]
     below_near = near[near["U_divergence [-]_cl"] < near["U_divergence [-]_ol"]]["a_e [-]"].to_numpy()
@@ -683,12 +690,12 @@ def _divergence_near_midchord(data, udes: str):
     return zero, below_near, below_all
 
 
-@_claim("fig06_cl_divergence_below_ol", "fig06", AIRFOIL_OPEN, AIRFOIL_CLOSED.format("6.0"))
+@_claim("fig06_cl_divergence_below_ol", "fig06", AIRFOIL_OPEN, _airfoil_closed(6.0))
 def fig06_cl_divergence_below_ol(data, context) -> ClaimCheck:
     """Near a_e = 0 the closed loop diverges below the open-loop divergence speed.
     Reproduced if it does at a_e = 0; qualitatively if only elsewhere in [-0.1, 0.1]; not if
     nowhere in [-0.1, 0.1] (where else it happens is reported)."""
-    zero, below_near, below_all = _divergence_near_midchord(data, "6.0")
+    zero, below_near, below_all = _divergence_near_midchord(data, 6.0)
     cl, ol = float(zero["U_divergence [-]_cl"]), float(zero["U_divergence [-]_ol"])
     where = (f"closed-loop divergence below open loop only at a_e {below_all.min():.2f} .. {below_all.max():.2f}"
              if below_all.size else "closed-loop divergence never below open loop")
@@ -697,14 +704,14 @@ def fig06_cl_divergence_below_ol(data, context) -> ClaimCheck:
     return ClaimCheck(value, verdict, "first divergence onsets, fig06 closed loop (U_des = 6) vs open loop")
 
 
-@_claim("fig06_stable_at_design_speed", "fig06", AIRFOIL_CLOSED.format("6.0"),
-        "fig06_closed_loop_udes6.0_crossings.csv")
+@_claim("fig06_stable_at_design_speed", "fig06", _airfoil_closed(6.0),
+        closed_loop_table_id(6.0, "crossings"))
 def fig06_stable_at_design_speed(data, context) -> ClaimCheck:
     """As LQR theory guarantees, every law stabilises the airfoil at U = U_des = 6.
     Unstable eigenvalues at 6 are counted from the crossings; reproduced if none anywhere
     (a_e where the synthesis failed are reported separately)."""
-    b = data[AIRFOIL_CLOSED.format("6.0")]
-    c = data["fig06_closed_loop_udes6.0_crossings.csv"]
+    b = data[_airfoil_closed(6.0)]
+    c = data[closed_loop_table_id(6.0, "crossings")]
     unstable, failed = [], []
     for row in b.to_dict("records"):
         a = row["a_e [-]"]
@@ -720,14 +727,14 @@ def fig06_stable_at_design_speed(data, context) -> ClaimCheck:
                       "unstable eigenvalues just below U = 6 from unstable_at_start and the crossings")
 
 
-@_claim("fig06_other_design_speeds", "fig06", AIRFOIL_OPEN, AIRFOIL_CLOSED.format("5.5"),
-        AIRFOIL_CLOSED.format("6.5"))
+@_claim("fig06_other_design_speeds", "fig06", AIRFOIL_OPEN, _airfoil_closed(5.5),
+        _airfoil_closed(6.5))
 def fig06_other_design_speeds(data, context) -> ClaimCheck:
     """Laws designed at 5.5 and 6.5 misbehave off-design in the same way (closed-loop
     divergence below open loop near a_e = 0). Reproduced if both do at a_e = 0; qualitatively
     if either does anywhere in [-0.1, 0.1], or both do at some other a_e."""
     parts, at_zero, near = [], [], []
-    for udes in ("5.5", "6.5"):
+    for udes in (5.5, 6.5):
         zero, below_near, below_all = _divergence_near_midchord(data, udes)
         cl, ol = float(zero["U_divergence [-]_cl"]), float(zero["U_divergence [-]_ol"])
         at_zero.append(cl < ol)
@@ -740,13 +747,13 @@ def fig06_other_design_speeds(data, context) -> ClaimCheck:
     return ClaimCheck("; ".join(parts), verdict, "first divergence onsets, closed loop vs open loop")
 
 
-@_claim("fig06_forward_little_benefit", "fig06", AIRFOIL_OPEN, AIRFOIL_CLOSED.format("6.0"))
+@_claim("fig06_forward_little_benefit", "fig06", AIRFOIL_OPEN, _airfoil_closed(6.0))
 def fig06_forward_little_benefit(data, context) -> ClaimCheck:
     """As printed, forward of mid-chord (a_e < 0) control adds little to the stable speed.
     Reproduced if no a_e < 0 gains more than 0.1 in stable_up_to; qualitatively if that holds
     for the most forward positions (a_e <= -0.45) only; not otherwise. Positions where the
     law destabilises the low-speed end (unstable at start) are counted."""
-    m = _open_and_closed(data, "6.0")
+    m = _open_and_closed(data, 6.0)
     gain = m["stable_up_to [-]_cl"] - m["stable_up_to [-]_ol"]
     forward = (m["a_e [-]"] < 0).to_numpy()
     most = (m["a_e [-]"] <= -0.45 + 1e-9).to_numpy()
@@ -768,7 +775,7 @@ def _airfoil_pz(data, a_e: float, U: float, omega_h: float):
     """Elastic pole, nearest alpha_e zero and their distance for the structure whose a_e is
     nearest ``a_e`` (the pipeline's panel b is the final tailored design, near -0.2), at the
     grid speed nearest ``U``; also the structure's actual a_e."""
-    d = data["fig08_poles_zeros.csv"]
+    d = data["fig08_poles_zeros"]
     structure = _at(d, "a_e [-]", a_e)
     rows = _at(structure, "U [-]", U)
     pole = _elastic_pole(rows[rows["kind"] == "pole"], omega_h)
@@ -776,7 +783,7 @@ def _airfoil_pz(data, a_e: float, U: float, omega_h: float):
     return pole, zero, dist, float(structure["a_e [-]"].iloc[0])
 
 
-@_claim("fig08_mode_stabilised", "fig08", "fig08_poles_zeros.csv")
+@_claim("fig08_mode_stabilised", "fig08", "fig08_poles_zeros")
 def fig08_mode_stabilised(data, context) -> ClaimCheck:
     """With the shear centre near -0.2 (the pipeline plots its final tailored design) the
     troublesome flutter mode is stable at U = 7 (the first objective speed), while at -0.4 it
@@ -791,7 +798,7 @@ def fig08_mode_stabilised(data, context) -> ClaimCheck:
                       verdict, "upper-half-plane elastic pole with the largest real part")
 
 
-@_claim("fig08_alpha_zero_moves_left", "fig08", "fig08_poles_zeros.csv")
+@_claim("fig08_alpha_zero_moves_left", "fig08", "fig08_poles_zeros")
 def fig08_alpha_zero_moves_left(data, context) -> ClaimCheck:
     """Near -0.2 (the final tailored design) the alpha_e zero has moved far into the left half
     plane, away from the flutter pole. At U = 6, reproduced if the alpha_e zero nearest the elastic pole is at least 5 x
@@ -1015,23 +1022,23 @@ def _first_oscillatory_onset(poles: pd.DataFrame, omega_h: float) -> float:
     return float(U[i - 1] + (U[i] - U[i - 1]) * (-s[i - 1]) / (s[i] - s[i - 1]))
 
 
-@_claim("fig12_open_loop_flutter_lowered", "fig12", "fig04_poles_zeros.csv", "fig12_poles_zeros.csv")
+@_claim("fig12_open_loop_flutter_lowered", "fig12", "fig04_poles_zeros", "fig12_poles_zeros")
 def fig12_open_loop_flutter_lowered(data, context) -> ClaimCheck:
     """The structural changes lower the aircraft's open-loop flutter speed. First oscillatory
     pole crossing of the modified structure (Fig. 12 data) against the initial one (Fig. 4
     data), on the poles' speed grid: reproduced if lower by more than 0.05; qualitatively if
     within 0.05 (unchanged); not if higher."""
     omega_h = _omega_h(context)
-    poles = {name: data[name][data[name]["kind"] == "pole"] for name in ("fig04_poles_zeros.csv", "fig12_poles_zeros.csv")}
-    before = _first_oscillatory_onset(poles["fig04_poles_zeros.csv"], omega_h)
-    after = _first_oscillatory_onset(poles["fig12_poles_zeros.csv"], omega_h)
+    poles = {name: data[name][data[name]["kind"] == "pole"] for name in ("fig04_poles_zeros", "fig12_poles_zeros")}
+    before = _first_oscillatory_onset(poles["fig04_poles_zeros"], omega_h)
+    after = _first_oscillatory_onset(poles["fig12_poles_zeros"], omega_h)
     change = after - before
     verdict = "reproduced" if change < -0.05 else "qualitatively" if abs(change) <= 0.05 else "not"
     return ClaimCheck(f"open-loop flutter U: initial {_f(before)}, modified {_f(after)}", verdict,
                       "first speed where an oscillatory open-loop pole has positive real part, interpolated on the grid")
 
 
-@_claim("fig12_zeros_separated", "fig12", "fig04_poles_zeros.csv", "fig12_poles_zeros.csv")
+@_claim("fig12_zeros_separated", "fig12", "fig04_poles_zeros", "fig12_poles_zeros")
 def fig12_zeros_separated(data, context) -> ClaimCheck:
     """The structural changes move the zeros away from the flutter poles (better
     controllability). At the grid speed nearest 6, the distance from the elastic flutter pole to
@@ -1039,12 +1046,12 @@ def fig12_zeros_separated(data, context) -> ClaimCheck:
     grows for every channel; qualitatively if for some."""
     omega_h = _omega_h(context)
     distances = {}
-    for name in ("fig04_poles_zeros.csv", "fig12_poles_zeros.csv"):
+    for name in ("fig04_poles_zeros", "fig12_poles_zeros"):
         at = _at(data[name], "U [-]", 6.0)
         pole = _elastic_pole(at[at["kind"] == "pole"], omega_h)
         zeros = at[at["kind"] == "zero"]
         distances[name] = {c: _nearest_zero(zeros, c, pole)[1] / omega_h for c in ("theta", "h", "alpha_e")}
-    before, after = distances["fig04_poles_zeros.csv"], distances["fig12_poles_zeros.csv"]
+    before, after = distances["fig04_poles_zeros"], distances["fig12_poles_zeros"]
     grew = [c for c in before if after[c] > before[c]]
     verdict = "reproduced" if len(grew) == len(before) else "qualitatively" if grew else "not"
     value = "nearest zero to the elastic pole at U = 6 / omega_h, initial -> modified: " + ", ".join(
@@ -1112,15 +1119,15 @@ def check_claim(claim_id: str, data: Mapping[str, pd.DataFrame | None], context:
     claim_id : str
         Key of :data:`CLAIMS`.
     data : mapping of str to DataFrame or None
-        Tables by file name; a missing or ``None`` entry means the pipeline has not
-        produced that file.
+        Tables by table id; a missing or ``None`` entry means the pipeline has not
+        produced that table.
     context : mapping
         ``omega_h`` [rad/s] (the airfoil's plunge frequency, for frequency thresholds).
 
     Returns
     -------
     ClaimCheck
-        Verdict ``pending`` (with the missing files named) if any source is missing.
+        Verdict ``pending`` (with the missing tables named) if any source is missing.
 
     Raises
     ------
@@ -1139,6 +1146,25 @@ def check_claim(claim_id: str, data: Mapping[str, pd.DataFrame | None], context:
         raise ValueError(f"claim {claim_id}: cannot evaluate from {', '.join(claim.sources)}: {error}") from error
 
 
+def named_tables(source_file) -> list[str]:
+    """The table ids a ``source_file`` cell of ``paper/claims.csv`` names.
+
+    The hand-written table names each source by its file, for the reader; a file's stem (its
+    name without the directory and the suffix) is its table id.
+
+    Parameters
+    ----------
+    source_file : str
+        File names separated by ``";"``, e.g. ``"fig03_cost.csv; fig05_cost.csv"``.
+
+    Returns
+    -------
+    list of str
+        The stems, in the cell's order.
+    """
+    return [PurePosixPath(name.strip()).stem for name in str(source_file).split(";")]
+
+
 def evaluate_claims(table: pd.DataFrame, data: Mapping[str, pd.DataFrame | None], context: Mapping) -> pd.DataFrame:
     """Fill the project's columns of the claims table.
 
@@ -1148,7 +1174,7 @@ def evaluate_claims(table: pd.DataFrame, data: Mapping[str, pd.DataFrame | None]
         ``paper/claims.csv``: columns :data:`CLAIM_TABLE_COLUMNS`. Its ``project_value`` and
         ``verdict`` are what was recorded by hand when the explanation was written.
     data : mapping of str to DataFrame or None
-        Tables by file name under ``results/data/`` (missing ones give ``pending``).
+        Tables by table id (missing ones give ``pending``).
     context : mapping
         See :func:`check_claim`.
 
@@ -1164,7 +1190,8 @@ def evaluate_claims(table: pd.DataFrame, data: Mapping[str, pd.DataFrame | None]
     ------
     ValueError
         If the table lacks a column, repeats an id, names an unregistered id, or its
-        ``source_file`` or ``figure`` disagree with the registered check.
+        ``source_file`` (the files, ``"; "``-separated, whose stems are the tables the check
+        reads, :func:`named_tables`) or ``figure`` disagree with the registered check.
     """
     absent = [c for c in CLAIM_TABLE_COLUMNS if c not in table.columns]
     if absent:
@@ -1178,9 +1205,9 @@ def evaluate_claims(table: pd.DataFrame, data: Mapping[str, pd.DataFrame | None]
     rows = []
     for record in table.to_dict("records"):
         claim = CLAIMS[str(record["id"])]
-        declared = "; ".join(claim.sources)
-        if str(record["source_file"]) != declared:
-            raise ValueError(f"claim {claim.id}: source_file {record['source_file']!r} but the check reads {declared!r}")
+        if named_tables(record["source_file"]) != list(claim.sources):
+            raise ValueError(f"claim {claim.id}: source_file {record['source_file']!r} but the check reads "
+                             f"{'; '.join(claim.sources)!r}")
         if str(record["figure"]) != claim.figure:
             raise ValueError(f"claim {claim.id}: figure {record['figure']!r} but the check is registered for {claim.figure!r}")
         result = check_claim(claim.id, data, context)
@@ -1203,7 +1230,7 @@ def score_claims(tables: Mapping[str, pd.DataFrame | None], context: Mapping, id
     Parameters
     ----------
     tables : mapping of str to DataFrame or None
-        Tables by file name (as :func:`aeroservo.evaluation.claim_tables` makes them); a missing
+        Tables by table id (as :func:`aeroservo.evaluation.claim_tables` makes them); a missing
         one makes its claims ``pending``.
     context : mapping
         See :func:`check_claim`.

@@ -11,26 +11,29 @@ format is spelled once:
   8.1000"`` (:func:`format_crossings`, :func:`parse_crossings`);
 - what a crossing's ``kind`` and ``direction`` mean for the count of unstable eigenvalues
   (:func:`unstable_step`), read by :mod:`aeroservo.stability` and the claims;
-- the stems of the data tables the workflow writes under ``<root>/data/`` and the claims read
-  (:data:`DATA_FILES`); ``workflow/rules/targets.smk`` takes its file list from there and the
-  claims registry refuses a source not in it (:func:`check_data_file`).
+- the ids of the data tables the workflow writes and the claims read (:data:`TABLE_IDS`,
+  :func:`closed_loop_table_id`, the design-speed label :func:`udes_label`);
+  ``workflow/rules/targets.smk`` takes its list of data files from there and the claims
+  registry refuses a source not in it (:func:`check_table_id`). Which file holds a table is the
+  workflow's business (``workflow/scripts/adapter.py``, ``data_path``), not this package's.
 """
 from __future__ import annotations
 
 import math
 import re
 from collections.abc import Iterable, Mapping
+from decimal import Decimal
 
 __all__ = ["SPEED_QUANTITIES", "DATA_TABLES", "CLOSED_LOOP_TABLES", "speed_column", "speed_columns",
-           "find_speed_column", "format_crossings", "parse_crossings", "unstable_step", "DATA_FILES",
-           "check_data_file"]
+           "find_speed_column", "format_crossings", "parse_crossings", "unstable_step", "udes_label",
+           "closed_loop_table_id", "TABLE_IDS", "check_table_id"]
 
 #: Per-speed quantities of a tailoring history and the unit suffix of their column
 #: (``dF_s`` is per design parameter and carries ``/d<parameter>`` instead).
 SPEED_QUANTITIES: Mapping[str, str] = {"F_s": " [-]", "sigma_max": " [1/s]", "state": "", "dF_s": ""}
 
-#: Stems of every fixed-name data table (``<stem>.csv`` under ``<root>/data/``), named after the
-#: figure that plots it; the paper's tree also holds the weighting study and the assumption sweep.
+#: Ids of every fixed-name data table, named after the figure that plots it; the paper's tree
+#: also holds the weighting study and the assumption sweep.
 DATA_TABLES: tuple[str, ...] = (
     "fig01_geometry", "fig02_crossings", "fig02_boundaries", "fig03_cost", "fig03_open_loop_boundaries",
     "fig04_poles_zeros", "fig05_cost", "fig05_open_loop_boundaries", "fig06_open_loop_crossings",
@@ -38,11 +41,12 @@ DATA_TABLES: tuple[str, ...] = (
     "fig09_root_locus", "fig10_aircraft_history", "fig12_poles_zeros", "fig13_root_locus",
     "lqr_weighting_study", "assumption_sweep",
 )
-#: Tables written once per closed-loop design speed, ``fig06_closed_loop_udes<U>_<table>.csv``.
+#: Tables made once per closed-loop design speed (:func:`closed_loop_table_id`).
 CLOSED_LOOP_TABLES: tuple[str, ...] = ("crossings", "boundaries")
-#: Every data file name; ``{udes}`` stands for a design speed's label (``products.udes_label``).
-DATA_FILES: tuple[str, ...] = (tuple(f"{stem}.csv" for stem in DATA_TABLES)
-                               + tuple(f"fig06_closed_loop_udes{{udes}}_{t}.csv" for t in CLOSED_LOOP_TABLES))
+_CLOSED_LOOP_ID = "fig06_closed_loop_udes{udes}_{table}"
+#: Every table id; ``{udes}`` stands for a design speed's label (:func:`udes_label`).
+TABLE_IDS: tuple[str, ...] = DATA_TABLES + tuple(_CLOSED_LOOP_ID.format(udes="{udes}", table=t)
+                                                 for t in CLOSED_LOOP_TABLES)
 
 #: Eigenvalues a crossing of each kind moves across the imaginary axis: a complex pair for
 #: flutter, one real eigenvalue for divergence.
@@ -203,13 +207,52 @@ def unstable_step(kind: str, direction: str) -> int:
     return _CROSSING_SIGN[direction] * _CROSSING_SIZE[kind]
 
 
-def check_data_file(name: str) -> str:
-    """``name`` if it is one of :data:`DATA_FILES` (any design-speed label for ``{udes}``).
+def udes_label(U_des: float) -> str:
+    """Label of a design speed in table ids and figure names: the shortest decimal that reads
+    back as the same float, with at least one decimal (6 -> ``"6.0"`` as in fig06_udes6.0.png,
+    6.25 -> ``"6.25"``), so distinct speeds get distinct tables.
+
+    Parameters
+    ----------
+    U_des : float
+        Design airspeed ``U/(b omega_h)`` [-].
+
+    Returns
+    -------
+    str
+        E.g. ``"6.0"``.
+    """
+    text = format(Decimal(repr(float(U_des))), "f")
+    return text if "." in text else text + ".0"
+
+
+def closed_loop_table_id(U_des: float, table: str) -> str:
+    """Id of a closed-loop table of Fig. 6 made for the law designed at ``U_des``.
+
+    Parameters
+    ----------
+    U_des : float
+        Design airspeed ``U/(b omega_h)`` [-], labelled with :func:`udes_label`.
+    table : {"crossings", "boundaries"}
+        One of :data:`CLOSED_LOOP_TABLES`.
+
+    Returns
+    -------
+    str
+        E.g. ``"fig06_closed_loop_udes6.0_crossings"``.
+    """
+    if table not in CLOSED_LOOP_TABLES:
+        raise ValueError(f"invalid closed-loop table = {table!r}: must be one of {list(CLOSED_LOOP_TABLES)}")
+    return _CLOSED_LOOP_ID.format(udes=udes_label(U_des), table=table)
+
+
+def check_table_id(name: str) -> str:
+    """``name`` if it is one of :data:`TABLE_IDS` (any design-speed label for ``{udes}``).
 
     Parameters
     ----------
     name : str
-        A data file name relative to ``<root>/data/``, e.g. ``"fig06_closed_loop_udes6.0_crossings.csv"``.
+        A table id, e.g. ``"fig06_closed_loop_udes6.0_crossings"``.
 
     Returns
     -------
@@ -219,9 +262,9 @@ def check_data_file(name: str) -> str:
     Raises
     ------
     ValueError
-        If no data file of the workflow has that name.
+        If the workflow makes no table of that id.
     """
-    patterns = [re.escape(f).replace(re.escape("{udes}"), r"[0-9]+\.[0-9]+") for f in DATA_FILES]
+    patterns = [re.escape(t).replace(re.escape("{udes}"), r"[0-9]+\.[0-9]+") for t in TABLE_IDS]
     if not any(re.fullmatch(p, str(name)) for p in patterns):
-        raise ValueError(f"invalid data file = {name!r}: must be one of {list(DATA_FILES)}")
+        raise ValueError(f"invalid table id = {name!r}: must be one of {list(TABLE_IDS)}")
     return name

@@ -1,7 +1,7 @@
 """The pipeline in one process: every table the paper's claims read, from one configuration.
 
 :func:`claim_tables` builds, from a whole configuration mapping, the tables the rules would write
-under ``results/data/`` (with the builders of :mod:`aeroservo.products` and the tailoring histories
+under ``results/data/``, by table id (:data:`aeroservo.contracts.TABLE_IDS`; with the builders of :mod:`aeroservo.products` and the tailoring histories
 of :func:`tailoring_history`), so that a candidate reconstruction can be scored in memory
 (:func:`aeroservo.claims.score_claims`, :mod:`aeroservo.search`).
 
@@ -24,17 +24,18 @@ from collections.abc import Mapping
 import pandas as pd
 
 from .cases import model_from_config, tailoring_settings
+from .contracts import CLOSED_LOOP_TABLES, closed_loop_table_id
 from .products import (COST_GRID_FIGURES, closed_loop_tables, cost_grid_table, open_loop_summary, open_loop_tables,
-                       pole_zero_table, udes_label)
+                       pole_zero_table)
 from .tailoring import tailor
 
 __all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "tailoring_history", "tables_at", "claim_tables"]
 
 FIDELITIES = ("screen", "full")
 #: Tailoring histories by run (``tailoring.<run>`` in the config).
-HISTORY_TABLES = {"airfoil": "fig07_airfoil_history.csv", "aircraft": "fig10_aircraft_history.csv"}
+HISTORY_TABLES = {"airfoil": "fig07_airfoil_history", "aircraft": "fig10_aircraft_history"}
 #: Tables made from the final design of a tailoring run (not made at the screen fidelity).
-FINAL_DESIGN_TABLES = ("fig08_poles_zeros.csv", "fig12_poles_zeros.csv")
+FINAL_DESIGN_TABLES = ("fig08_poles_zeros", "fig12_poles_zeros")
 
 
 def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
@@ -67,13 +68,12 @@ def _check_fidelity(fidelity: str) -> None:
         raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
 
 
-def _closed_loop_names(config: Mapping) -> list[str]:
-    return [f"fig06_closed_loop_udes{udes_label(U)}_{t}.csv" for U in config["closed_loop"]["U_des"]
-            for t in ("crossings", "boundaries")]
+def _closed_loop_ids(config: Mapping) -> list[str]:
+    return [closed_loop_table_id(U, t) for U in config["closed_loop"]["U_des"] for t in CLOSED_LOOP_TABLES]
 
 
 def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
-    """Names of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them).
+    """Ids of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them).
 
     Parameters
     ----------
@@ -84,13 +84,13 @@ def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
     Returns
     -------
     tuple of str
-        Sorted file names.
+        Sorted table ids.
     """
     _check_fidelity(fidelity)
-    names = ["fig02_crossings.csv", "fig02_boundaries.csv", "fig06_open_loop_crossings.csv",
-             "fig06_open_loop_boundaries.csv", "fig04_poles_zeros.csv", *_closed_loop_names(config),
+    names = ["fig02_crossings", "fig02_boundaries", "fig06_open_loop_crossings",
+             "fig06_open_loop_boundaries", "fig04_poles_zeros", *_closed_loop_ids(config),
              *HISTORY_TABLES.values()]
-    names += [f"{fig}_{t}.csv" for fig in COST_GRID_FIGURES for t in ("cost", "open_loop_boundaries")]
+    names += [f"{fig}_{t}" for fig in COST_GRID_FIGURES for t in ("cost", "open_loop_boundaries")]
     if fidelity == "full":
         names += list(FINAL_DESIGN_TABLES)
     return tuple(sorted(names))
@@ -110,7 +110,7 @@ def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFr
     Returns
     -------
     dict of str to DataFrame
-        Keyed by file name, exactly as :mod:`aeroservo.claims` reads them; the keys are
+        Keyed by table id, exactly as :mod:`aeroservo.claims` reads them; the keys are
         :func:`tables_at`.
     """
     _check_fidelity(fidelity)
@@ -118,29 +118,29 @@ def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFr
     sections = {"airfoil": c["airfoil"], "assumptions": c["assumptions"]}
     sweep = {"sweep_points": c["stability"]["sweep_points"]}
     out = {}
-    out["fig02_crossings.csv"], out["fig02_boundaries.csv"] = open_loop_tables(
+    out["fig02_crossings"], out["fig02_boundaries"] = open_loop_tables(
         c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections, **sweep)
-    out["fig06_open_loop_crossings.csv"], out["fig06_open_loop_boundaries.csv"] = open_loop_tables(
+    out["fig06_open_loop_crossings"], out["fig06_open_loop_boundaries"] = open_loop_tables(
         c["open_loop"]["airfoil"], **sections, **sweep)
     for fig, model in COST_GRID_FIGURES.items():
         grid = c["cost_grid"][model]
-        out[f"{fig}_cost.csv"] = cost_grid_table(grid, model, aircraft=c["aircraft"], control=c["control"], **sections)
-        out[f"{fig}_open_loop_boundaries.csv"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections,
-                                                                   **sweep)
+        out[f"{fig}_cost"] = cost_grid_table(grid, model, aircraft=c["aircraft"], control=c["control"], **sections)
+        out[f"{fig}_open_loop_boundaries"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections,
+                                                               **sweep)
     for U_des in c["closed_loop"]["U_des"]:
         crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections,
                                                    **sweep)
-        out[f"fig06_closed_loop_udes{udes_label(U_des)}_crossings.csv"] = crossings
-        out[f"fig06_closed_loop_udes{udes_label(U_des)}_boundaries.csv"] = boundaries
-    out["fig04_poles_zeros.csv"] = pole_zero_table(c["pole_zero"]["aircraft"], aircraft=c["aircraft"], **sections)
+        out[closed_loop_table_id(U_des, "crossings")] = crossings
+        out[closed_loop_table_id(U_des, "boundaries")] = boundaries
+    out["fig04_poles_zeros"] = pole_zero_table(c["pole_zero"]["aircraft"], aircraft=c["aircraft"], **sections)
     cycles = 0 if fidelity == "screen" else None
     for run, name in HISTORY_TABLES.items():
         out[name] = tailoring_history(c["tailoring"][run], control=c["control"], max_cycles=cycles,
                                       aircraft=c["aircraft"] if run == "aircraft" else None, **sections)
     if fidelity == "full":
-        out["fig08_poles_zeros.csv"] = pole_zero_table(c["pole_zero"]["airfoil"], history=out[HISTORY_TABLES["airfoil"]],
-                                                       **sections)
-        out["fig12_poles_zeros.csv"] = pole_zero_table(c["tailoring"]["pole_zero_aircraft"], aircraft=c["aircraft"],
-                                                       run=c["tailoring"]["aircraft"],
-                                                       history=out[HISTORY_TABLES["aircraft"]], **sections)
+        out["fig08_poles_zeros"] = pole_zero_table(c["pole_zero"]["airfoil"], history=out[HISTORY_TABLES["airfoil"]],
+                                                   **sections)
+        out["fig12_poles_zeros"] = pole_zero_table(c["tailoring"]["pole_zero_aircraft"], aircraft=c["aircraft"],
+                                                   run=c["tailoring"]["aircraft"],
+                                                   history=out[HISTORY_TABLES["aircraft"]], **sections)
     return out

@@ -8,13 +8,12 @@ written to ``results/data/`` or scored in memory by :func:`aeroservo.claims.scor
 The tailoring histories (which need the design cycle) are built in :mod:`aeroservo.evaluation`,
 so that the tables here do not depend on the tailoring code.
 
-Pure: mappings in, DataFrames out, no file I/O. Table keys are the file names under
-``results/data/`` because :mod:`aeroservo.claims` reads its tables by those names.
+Pure: mappings in, DataFrames out, no file I/O. Tables are named by their ids
+(:data:`aeroservo.contracts.TABLE_IDS`), which :mod:`aeroservo.claims` reads them by.
 """
 from __future__ import annotations
 
 from collections.abc import Mapping
-from decimal import Decimal
 
 import numpy as np
 import pandas as pd
@@ -23,25 +22,11 @@ from .cases import control_settings, final_design, grid_values, model_from_confi
 from .control import closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law, pole_zero_migration
 from .stability import SWEEP_POINTS, boundaries_table
 
-__all__ = ["COST_GRID_FIGURES", "udes_label", "open_loop_tables", "cost_grid_table", "open_loop_summary",
+__all__ = ["COST_GRID_FIGURES", "open_loop_tables", "cost_grid_table", "open_loop_summary",
            "closed_loop_tables", "pole_zero_table", "root_locus_table"]
 
 #: Which model each cost grid is of (``cost_grid.<model>``), by figure.
 COST_GRID_FIGURES = {"fig03": "aircraft", "fig05": "airfoil"}
-
-
-def udes_label(U_des: float) -> str:
-    """File label of a design speed [-]: the shortest decimal that reads back as the same float,
-    with at least one decimal (6 -> ``"6.0"`` as in fig06_udes6.0.png, 6.25 -> ``"6.25"``), so
-    distinct speeds get distinct files.
-
-    Parameters
-    ----------
-    U_des : float
-        Design airspeed ``U/(b omega_h)`` [-].
-    """
-    text = format(Decimal(repr(float(U_des))), "f")
-    return text if "." in text else text + ".0"
 
 
 def _kind(aircraft) -> str:

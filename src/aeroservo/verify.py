@@ -245,7 +245,7 @@ def _compare_numeric_column(rebuilt: pd.Series, reference: pd.Series, tolerance)
     n_outside = int((~within).sum())
     if tolerance is None:
         fields["status"] = STATUS_NO_TOLERANCE
-        fields["detail"] = "numeric column without a tolerance row; add one to tolerances.csv" + (
+        fields["detail"] = "numeric column without a tolerance row; add one to the tolerance table" + (
             f"; largest difference at {worst}" if worst else "; values identical")
     elif n_outside:
         fields["status"] = STATUS_FAIL

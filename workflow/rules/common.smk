@@ -69,7 +69,9 @@ from aeroservo.search import (
     deep_merge,
 )  # noqa: E402 - one definition, shared with the search
 from aeroservo.tailoring import validate_settings  # noqa: E402
-from aeroservo.products import COST_GRID_FIGURES, udes_label  # noqa: E402
+from aeroservo.products import COST_GRID_FIGURES  # noqa: E402
+from aeroservo.contracts import udes_label  # noqa: E402
+from adapter import data_path  # noqa: E402 (workflow/scripts: a table id's file)
 from config_checks import (
     ConfigError,
     check_config,
@@ -390,7 +392,7 @@ def study_figure_jobs(root, figures_drawn):
                 "draw": draw,
                 "params": values | ({"udes": udes} if udes else {}),
                 "data": {
-                    key: f"{root}/data/{stem.format(udes=udes)}.csv"
+                    key: data_path(root, stem.format(udes=udes))
                     for key, stem in data.items()
                 },
                 **{ext: f"{root}/figures/{name}.{ext}" for ext in ("png", "pdf")},

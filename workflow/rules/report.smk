@@ -3,14 +3,15 @@
 sys.path.insert(0, str(SCRIPTS))
 
 from adapter import git_state  # noqa: E402
-from aeroservo.claims import source_files as claim_source_files  # noqa: E402
+from aeroservo.claims import source_tables as claim_source_tables  # noqa: E402
 
-# A claim whose table the DAG does not make (yet) is reported as pending, not waited for.
-CLAIM_DATA = [
-    f"results/data/{name}"
-    for name in claim_source_files()
-    if f"results/data/{name}" in DATA_TARGETS
-]
+# The claims' tables by id, and their files. A claim whose table the DAG does not make (yet) is
+# reported as pending, not waited for.
+CLAIM_TABLES = {
+    table: data_path(PAPER_ROOT, table)
+    for table in claim_source_tables()
+    if data_path(PAPER_ROOT, table) in DATA_TARGETS
+}
 REPORT_FIGURES = sorted(
     p
     for p in DEFAULT_TARGETS
@@ -22,7 +23,7 @@ rule claims:
     input:
         script_inputs("claims"),
         table="paper/claims.csv",
-        data=CLAIM_DATA,
+        data=list(CLAIM_TABLES.values()),
     output:
         "results/claims.csv",
     log:
@@ -33,6 +34,7 @@ rule claims:
         ENV
     params:
         context={"omega_h": config["airfoil"]["omega_h"]},
+        tables=CLAIM_TABLES,
     script:
         "../scripts/evaluate_claims.py"
 

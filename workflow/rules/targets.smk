@@ -3,12 +3,12 @@
 FIGURES = [f"fig{n:02d}" for n in range(1, 14)]
 CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 
-# Every CSV the DAG writes under <root>/data/, named after the figure that plots it; the paper's
-# tree also holds the weighting study and the assumption sweep. A study writes those of its
-# figures (study_data). A new data file goes into aeroservo.contracts.DATA_TABLES, and is then
-# accepted deliberately (README, "Verify a rebuild").
+# Every table the DAG writes (a file under <root>/data/, adapter.data_path), named after the
+# figure that plots it; the paper's tree also holds the weighting study and the assumption sweep.
+# A study writes those of its figures (study_data). A new table goes into
+# aeroservo.contracts.DATA_TABLES, and is then accepted deliberately (README, "Verify a rebuild").
 # The claims registry checks its sources against the same list.
-from aeroservo.contracts import DATA_FILES  # noqa: E402
+from aeroservo.contracts import TABLE_IDS  # noqa: E402
 
 # Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
 # tailoring history (Fig. 7's table).
@@ -16,18 +16,18 @@ DATA_READ_FROM = {"fig08": ["fig07"]}
 
 
 def study_data(root):
-    """Every data file a study's figures need (the paper's tree: all of DATA_FILES)."""
+    """Every data file a study's figures need (the paper's tree: all of TABLE_IDS)."""
     figures = {Path(path).stem.split("_")[0] for path in study_figures(root)}
     figures |= {other for fig in figures for other in DATA_READ_FROM.get(fig, [])}
-    names = [
-        name
-        for name in DATA_FILES
-        if name.split("_")[0] in figures or root == PAPER_ROOT
+    tables = [
+        table
+        for table in TABLE_IDS
+        if table.split("_")[0] in figures or root == PAPER_ROOT
     ]
     return [
-        f"{root}/data/{name}".format(udes=udes)
-        for name in names
-        for udes in (closed_loop_udes(root) if "{udes}" in name else [None])
+        data_path(root, table.format(udes=udes))
+        for table in tables
+        for udes in (closed_loop_udes(root) if "{udes}" in table else [None])
     ]
 
 

@@ -19,6 +19,13 @@ from pathlib import Path
 FLOAT_FORMAT = "%.15g"
 
 
+def data_path(root, table_id: str) -> str:
+    """The file of data table ``table_id`` (``aeroservo.contracts.TABLE_IDS``) in the output tree
+    ``root`` (``results`` or ``results/studies/<name>``; ``"{root}"`` gives a rule pattern): the
+    one place a table id becomes a file name, ``<root>/data/<id>.csv``."""
+    return f"{root}/data/{table_id}.csv"
+
+
 def start(snakemake) -> logging.Logger:
     """Send this job's log records (and uncaught errors) to the rule's ``log:`` file, and
     write the job's provenance sidecar (:func:`write_provenance`)."""

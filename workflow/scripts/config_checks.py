@@ -10,7 +10,7 @@ No science here; used by the Snakefile and workflow/rules/common.smk. What is ch
   ``x-nonzero-span`` in the schema), every number finite (no .nan or .inf anywhere) and no more
   cost-grid chunks than shear-centre rows;
 - distinct design speeds (the schema makes ``closed_loop.U_des`` unique) never share a file: their
-  label (:func:`aeroservo.products.udes_label`) is the value exactly.
+  label (:func:`aeroservo.contracts.udes_label`) is the value exactly.
 """
 from __future__ import annotations
 

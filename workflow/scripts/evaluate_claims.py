@@ -1,6 +1,4 @@
 """Adapter: the paper's claims (paper/claims.csv) with the project's values and verdicts."""
-from pathlib import Path
-
 import pandas as pd
 
 import adapter
@@ -9,8 +7,10 @@ from aeroservo.claims import evaluate_claims
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 inp = snakemake.input  # noqa: F821
 table = pd.read_csv(inp.table, dtype=str, keep_default_na=False)
-# only the declared inputs: a stale file from an earlier run must not turn a pending claim into a verdict
-data = {Path(path).name: pd.read_csv(path, float_precision="round_trip") for path in inp.data}
+# only the declared inputs, by table id: a stale file from an earlier run must not turn a pending
+# claim into a verdict
+data = {table: pd.read_csv(path, float_precision="round_trip")
+        for table, path in snakemake.params.tables.items()}  # noqa: F821
 result = evaluate_claims(table, data, snakemake.params.context)  # noqa: F821
 log.info("verdicts: %s", result["verdict"].value_counts().to_dict())
 changed = result[result["verdict_changed"]]
