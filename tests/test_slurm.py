@@ -2,7 +2,8 @@
 
 The cluster (Debian's slurm-wlm 22.05 + munge, no cgroups, no accounting) is started on this machine
 by tests/slurm/start_cluster.sh; the plugin comes from environment-slurm.lock, installed into a venv
-in a temporary folder (or the one at .venv-slurm, if present, brought up to date with the lock).
+in a temporary folder over the project venv's packages (or the one at .venv-slurm, if present, brought
+up to date with the lock).
 
 The project (the files git lists, tracked or untracked but not ignored; of results/ only
 results/reference) is copied twice, and in each copy the shipped studies are replaced by one small
@@ -26,6 +27,7 @@ import re
 import shutil
 import subprocess
 import sys
+import sysconfig
 import time
 from pathlib import Path
 
@@ -115,21 +117,66 @@ def slurm_cluster():
         subprocess.run(["bash", str(STOP)], capture_output=True, text=True, env=_env(), timeout=120)
 
 
+PROJECT_LOCK = ROOT / "environment.lock"
+# What environment-slurm.lock adds to the project's lock (requirements-slurm.in).
+PLUGINS = ("snakemake-executor-plugin-slurm", "snakemake-executor-plugin-slurm-jobstep")
+
+
+def _lock_entries(path: Path) -> dict[str, str]:
+    """A hash-pinned lock as {requirement line (name==version[; marker]): the entry's text}."""
+    entries, current = {}, None
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line and not line.startswith((" ", "#")):
+            current = line.rstrip(" \\").strip()
+            entries[current] = ""
+        if current is not None and not line.lstrip().startswith("#"):
+            entries[current] += line + "\n"
+    return entries
+
+
+def _plugin_entries() -> str:
+    """The requirement entries (with their hashes) of the SLURM lock that the project lock lacks."""
+    project, slurm = _lock_entries(PROJECT_LOCK), _lock_entries(LOCK)
+    return "".join(text for pin, text in slurm.items() if pin not in project)
+
+
+def test_slurm_lock_is_the_project_lock_plus_the_executor_plugins():
+    """What lets slurm_venv layer the plugins over the project's venv: the SLURM lock pins every
+    package of the project lock identically (version, marker and hashes) and adds only the plugins."""
+    project, slurm = _lock_entries(PROJECT_LOCK), _lock_entries(LOCK)
+    assert len(project) > 50
+    added = {pin.split("==")[0] for pin in slurm if pin not in project}
+    assert added == set(PLUGINS)
+    assert all(slurm.get(pin) == text for pin, text in project.items() if pin.split("==")[0] not in PLUGINS)
+
+
 @pytest.fixture(scope="module")
 def slurm_venv(tmp_path_factory) -> Path:
-    """bin/ of a venv with environment-slurm.lock: .venv-slurm if present, else a fresh one."""
+    """bin/ of a venv with environment-slurm.lock: .venv-slurm if present (brought up to date with the
+    lock), else a venv in a temporary folder that layers the lock's executor plugins, installed from
+    their hash-pinned entries, over the packages of the venv running the tests (the project lock:
+    the SLURM lock is that lock plus the plugins, test_slurm_lock_is_the_project_lock_plus_the_executor_plugins).
+    """
     t0 = time.monotonic()
     venv = ROOT / ".venv-slurm"
-    if not (venv / "bin" / "python").exists():
+    if (venv / "bin" / "python").exists():
+        pip = [str(venv / "bin" / "pip"), "install", "-q", "--require-hashes", "-r", str(LOCK)]
+    else:
         venv = tmp_path_factory.mktemp("slurm") / "venv"
-        subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=300)
-    pip = subprocess.run(
-        [str(venv / "bin" / "pip"), "install", "-q", "--require-hashes", "-r", str(LOCK)],
-        capture_output=True,
-        text=True,
-        timeout=1800,
-    )
-    assert pip.returncode == 0, f"pip install -r environment-slurm.lock failed:\n{pip.stderr[-3000:]}"
+        subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=300)
+        python = venv / "bin" / "python"
+        site_packages = subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                                       capture_output=True, text=True, check=True).stdout.strip()
+        # a .pth line that starts with "import" is run: the project venv's site-packages, its own .pth
+        # files (the editable aeroservo) included, come after the plugins
+        base = sysconfig.get_paths()["purelib"]
+        (Path(site_packages) / "_project_venv.pth").write_text(f"import site; site.addsitedir({base!r})\n")
+        plugins = venv.parent / "plugins.txt"
+        plugins.write_text(_plugin_entries())
+        pip = [sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps",
+               "--require-hashes", "-r", str(plugins)]
+    done = subprocess.run(pip, capture_output=True, text=True, timeout=1800)
+    assert done.returncode == 0, f"{' '.join(pip)} failed:\n{done.stderr[-3000:]}"
     TIMINGS[f"venv ({venv})"] = time.monotonic() - t0
     return venv / "bin"
 
@@ -195,15 +242,15 @@ def test_chunked_study_through_slurm_plugin_matches_local_run(slurm_cluster, slu
     shutil.copytree(local, remote)  # one snapshot for both runs, even if the project changes meanwhile
     TIMINGS["copy project"] = time.monotonic() - t0
     env = _env(slurm_venv)  # the slurm venv first on PATH: its Snakemake, and the jobs' Python
-    snakemake = str(slurm_venv / "snakemake")
+    snakemake = [str(slurm_venv / "python"), "-m", "snakemake"]
 
     # The plan: the study's chunks, gather and figure only (not the paper's pipeline).
-    dry = _run([snakemake, "-n", STUDY], local, env, "dry run", 300)
+    dry = _run([*snakemake, "-n", STUDY], local, env, "dry run", 300)
     assert _planned_jobs(dry) == PLANNED, dry[-6000:]
 
-    _run([snakemake, "-j2", STUDY], local, env, "local run", 600)
+    _run([*snakemake, "-j2", STUDY], local, env, "local run", 600)
     log = _run(
-        [snakemake, "--profile", str(remote / PROFILE), STUDY], remote, env, "SLURM run", 900
+        [*snakemake, "--profile", str(remote / PROFILE), STUDY], remote, env, "SLURM run", 900
     )
 
     # Really submitted: every job with an action went through sbatch, and SLURM reports each COMPLETED,

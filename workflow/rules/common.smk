@@ -318,12 +318,24 @@ def script_inputs(*names):
 COST_GRID_MODEL = COST_GRID_FIGURES
 
 
+def _cost_grid_chunk_count(wildcards):
+    return STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]][
+        "chunks"
+    ]
+
+
+def cost_grid_threads(wildcards):
+    """The gathering job's threads: the study's ``control.workers`` when it solves the grid itself
+    (one chunk), else one (it only concatenates)."""
+    if _cost_grid_chunk_count(wildcards) == 1:
+        return STUDIES[wildcards.root]["config"]["control"]["workers"]
+    return 1
+
+
 def cost_grid_chunks(wildcards):
     """The chunk files a cost grid is gathered from (``cost_grid.<model>.chunks`` of its study);
     none for one chunk, which the gathering job solves itself."""
-    n = STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]][
-        "chunks"
-    ]
+    n = _cost_grid_chunk_count(wildcards)
     if n == 1:
         return []
     return [

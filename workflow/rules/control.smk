@@ -49,7 +49,7 @@ rule cost_grid:
         "{root}/benchmarks/cost_grid_{fig}.tsv"
     conda:
         ENV
-    threads: cfg("control", "workers")
+    threads: cost_grid_threads
     params:
         grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
         model=lambda w: COST_GRID_MODEL[w.fig],

@@ -171,6 +171,8 @@ for _root, _study in STUDIES.items():
             f"{_root}/logs/figures_{_study['name']}.log",
         benchmark:
             f"{_root}/benchmarks/figures_{_study['name']}.tsv"
+        # the report waits for it: started as soon as its tables are there
+        priority: 10
         conda:
             ENV
         params:
