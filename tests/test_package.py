@@ -43,6 +43,16 @@ def test_figure_functions_load_neither_scipy_nor_pyplot(tmp_path):
     assert done.stdout.split() == ["False", "False"]
 
 
+def test_the_modules_every_snakemake_start_up_imports_leave_scipy_stats_out(tmp_path):
+    # common.smk imports these at parse time (every build, dry run and test that runs Snakemake);
+    # scipy.stats alone takes about 1 s to import, so the search imports its Sobol sampler lazily
+    code = ("import sys, aeroservo.search, aeroservo.cases, aeroservo.tailoring, aeroservo.products; "
+            "print('scipy.stats' in sys.modules)")
+    done = _run_python(code, tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["False"]
+
+
 def test_every_public_name_and_submodule_resolves():
     for name in aeroservo.__all__:
         assert getattr(aeroservo, name) is getattr(importlib.import_module(

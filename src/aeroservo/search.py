@@ -30,7 +30,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.stats import qmc
 
 __all__ = ["SCALES", "STAGES", "STAGE_FIDELITY", "CLAIM_COLUMNS", "Dimension", "get_key", "nested", "deep_merge",
            "parse_dimensions", "validate_search", "resolve_evaluator", "claims_evaluator", "evaluator_claim_ids", "sobol_units",
@@ -365,6 +364,10 @@ def sobol_units(n_dims: int, n: int, seed: int) -> np.ndarray:
     """
     if not _is_power_of_two(n):
         raise ValueError(f"Sobol sample size {n}: must be a power of 2")
+    # imported here: scipy.stats takes about 1 s to import, and every Snakemake start-up imports
+    # this module (the config checks share deep_merge)
+    from scipy.stats import qmc
+
     return qmc.Sobol(d=n_dims, scramble=True, seed=seed).random_base2(int(math.log2(n)))
 
 

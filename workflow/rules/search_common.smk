@@ -26,18 +26,27 @@ def check_search(cfg):
         dimensions = validate_search(cfg, evaluator_claim_ids(evaluate))
     except ValueError as error:
         raise WorkflowError(f"config: {error}") from None
-    # every end of every range (and every choice) must itself be a valid configuration
-    # (one compiled validator: ~0.1 s for every value, where snakemake's validate takes ~1 s)
+    # every end of every range (and every choice) must itself be a valid configuration; a value
+    # changes only its own top-level section, so that section is what is validated (the root
+    # schema has no rule across sections): one compiled validator per section, ~1 ms a value
     import jsonschema
     import yaml
 
     schema = yaml.safe_load(CONFIG_SCHEMA.read_text())
-    validator = jsonschema.validators.validator_for(schema)(schema)
     base = {k: v for k, v in cfg.items() if k != "reconstruction_search"}
+    validators = {}
     for d in dimensions:
+        section = d.key.split(".")[0]
+        if section not in validators:
+            one = schema | {
+                "properties": {section: schema["properties"][section]},
+                "required": [section],
+            }
+            validators[section] = jsonschema.validators.validator_for(schema)(one)
         for value in (d.lo, d.hi) if d.numeric else d.choices:
+            merged = deep_merge(base, nested({d.key: value}))
             error = jsonschema.exceptions.best_match(
-                validator.iter_errors(deep_merge(base, nested({d.key: value})))
+                validators[section].iter_errors({section: merged[section]})
             )
             if error is not None:
                 where = ".".join(map(str, error.absolute_path))
