@@ -27,8 +27,8 @@ def check_search(cfg):
     except ValueError as error:
         raise WorkflowError(f"config: {error}") from None
     # every end of every range (and every choice) must itself be a valid configuration; a value
-    # changes only its own top-level section, so that section is what is validated (the root
-    # schema has no rule across sections): one compiled validator per section, ~1 ms a value
+    # changes only its own top-level section, so that section is what is validated (no constraint
+    # of the schema spans two sections), with one compiled validator per section, ~1 ms a value
     import jsonschema
     import yaml
 

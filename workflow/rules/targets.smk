@@ -11,8 +11,9 @@ CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 from aeroservo.contracts import TABLE_IDS  # noqa: E402
 
 # Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
-# tailoring history (Fig. 7's table).
-DATA_READ_FROM = {"fig08": ["fig07"]}
+# tailoring history (Fig. 7's table), and the job that writes it writes Fig. 9's root loci too
+# (every data file a job writes is a target: a deleted one is rebuilt).
+DATA_READ_FROM = {"fig08": ["fig07", "fig09"]}
 
 
 def study_data(root):
