@@ -69,6 +69,7 @@ __all__ = [
     "FLAP_CONDITIONS",
     "ExactFlutterResult",
     "aerodynamic_matrix",
+    "aerodynamic_matrices",
     "structural_matrices",
     "flutter_matrix",
     "kmethod_sweep",
@@ -149,8 +150,8 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
     c : float
         Flap hinge [semichords].
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default the exact :func:`~aeroservo.theodorsen.theodorsen_function`.
-        (A rational approximation, e.g. ``lambda k: JONES_WAGNER.lift_deficiency(1j * k)``,
+        ``k -> C`` [-] (called with an array of ``k``); default the exact
+        :func:`~aeroservo.theodorsen.theodorsen_function`. (A rational approximation, e.g. ``lambda k: JONES_WAGNER.lift_deficiency(1j * k)``,
         turns the oracle into an exact frequency-domain twin of a lag-state model.)
 
     Returns
@@ -172,13 +173,57 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
         M_beta  = -[(-2 T9 - T1 + T4 (a - 1/2)) D alpha + 2 T13 D^2 alpha
                     + (T5 - T4 T10)/pi beta - T4 T11/(2 pi) D beta - T3/pi D^2 beta
                     - T1 D^2 h] - T12 C q3
+
+    :func:`aerodynamic_matrices` is the same for an array of ``k``; this is its one-``k`` case.
     """
+    if np.ndim(k) != 0:
+        raise ValueError(f"invalid k = {k!r}: must be a scalar (aerodynamic_matrices takes an array)")
+    return aerodynamic_matrices(np.array([k], dtype=float), a, c, lift_deficiency)[0]
+
+
+def aerodynamic_matrices(k, a: float, c: float, lift_deficiency=None) -> np.ndarray:
+    """:func:`aerodynamic_matrix` at every reduced frequency of an array, in one pass.
+
+    Parameters
+    ----------
+    k : array_like, shape (n_k,)
+        Reduced frequencies ``omega b / U`` [-], each finite and > 0.
+    a, c : float
+        Elastic axis and flap hinge [semichords from mid-chord].
+    lift_deficiency : callable, optional
+        ``k -> C`` [-] applied to the whole array (it must accept one); default the exact
+        :func:`~aeroservo.theodorsen.theodorsen_function`. A constant return is broadcast.
+
+    Returns
+    -------
+    ndarray of complex, shape (n_k, 3, 3)
+        ``A(k[j])`` of :func:`aerodynamic_matrix` at each ``k[j]`` [-].
+    """
+    k = np.asarray(k, dtype=float)
+    if k.ndim != 1 or not np.all(np.isfinite(k) & (k > 0)):
+        raise ValueError(f"invalid k = {k!r}: need a 1-D array of finite reduced frequencies > 0")
+    return _aerodynamic_rows(k, _lift_deficiency_at(k, lift_deficiency), t_functions(c, a), a, c)
+
+
+def _lift_deficiency_at(k: np.ndarray, lift_deficiency) -> np.ndarray:
+    """``C(k)`` (n_k,) [-]: exact Theodorsen, or ``lift_deficiency(k)`` (a constant is broadcast)."""
+    if lift_deficiency is None:
+        return np.asarray(theodorsen_function(k), dtype=complex)
+    C = np.asarray(lift_deficiency(k), dtype=complex)
+    try:
+        return np.broadcast_to(C, k.shape)
+    except ValueError:
+        raise ValueError(f"invalid lift_deficiency: returned shape {C.shape} for k of shape {k.shape}; "
+                         "it must accept an array of k and return one C per k") from None
+
+
+def _aerodynamic_rows(k: np.ndarray, C: np.ndarray, t, a: float, c: float) -> np.ndarray:
+    """``A(k)`` (n_k, 3, 3) [-] from ``k`` (n_k,), ``C(k)`` (n_k,) and the T-functions ``t``."""
     pi = np.pi
-    t = t_functions(c, a)
-    C = complex(theodorsen_function(k) if lift_deficiency is None else lift_deficiency(k))
     D = 1j * k
     D2 = -k * k
-    # upwash row (h, alpha, beta)
+    one = np.ones_like(k)
+    # upwash row (h, alpha, beta), shape (3, n_k)
     q3 = np.array([D, 1.0 + (0.5 - a) * D, t.T10 / pi + t.T11 / (2 * pi) * D])
     lift_b = -np.array([
         pi * D2,
@@ -188,14 +233,15 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
     m_alpha = -np.array([
         -a * pi * D2,
         pi * (0.5 - a) * D + pi * (0.125 + a * a) * D2,
-        (t.T4 + t.T10) + (t.T1 - t.T8 - (c - a) * t.T4 + 0.5 * t.T11) * D - (t.T7 + (c - a) * t.T1) * D2,
+        (t.T4 + t.T10) * one + (t.T1 - t.T8 - (c - a) * t.T4 + 0.5 * t.T11) * D - (t.T7 + (c - a) * t.T1) * D2,
     ]) + 2 * pi * (a + 0.5) * C * q3
     m_beta = -np.array([
         -t.T1 * D2,
         (-2 * t.T9 - t.T1 + t.T4 * (a - 0.5)) * D + 2 * t.T13 * D2,
-        (t.T5 - t.T4 * t.T10) / pi - t.T4 * t.T11 / (2 * pi) * D - t.T3 / pi * D2,
+        (t.T5 - t.T4 * t.T10) / pi * one - t.T4 * t.T11 / (2 * pi) * D - t.T3 / pi * D2,
     ]) - t.T12 * C * q3
-    return np.array([lift_b, m_alpha, m_beta], dtype=complex)
+    # (row, column, k) -> (k, row, column)
+    return np.ascontiguousarray(np.array([lift_b, m_alpha, m_beta], dtype=complex).transpose(2, 0, 1))
 
 
 def structural_matrices(airfoil, flap: str = "held") -> tuple[np.ndarray, np.ndarray]:
@@ -228,7 +274,10 @@ def structural_matrices(airfoil, flap: str = "held") -> tuple[np.ndarray, np.nda
 
 
 class _Section:
-    """The harmonic problem of one section and flap condition (internal)."""
+    """The harmonic problem of one section and flap condition (internal).
+
+    The T-functions depend on the section alone, so they are computed once here, not per ``k``.
+    """
 
     def __init__(self, airfoil, flap, lift_deficiency):
         _check_flap(flap)
@@ -239,17 +288,27 @@ class _Section:
         self.mu = float(airfoil.mu)
         self.a = float(airfoil.a_e)
         self.c = float(airfoil.c)
+        self.t = t_functions(self.c, self.a)
         self.omega_h = float(airfoil.omega_h)
         self.lift_deficiency = lift_deficiency
 
+    def inertias(self, k):
+        """``M_s + A(k) / (pi mu k**2)`` (n_k, n, n) [-] at each ``k`` (n_k,) [-]."""
+        C = _lift_deficiency_at(k, self.lift_deficiency)
+        A = _aerodynamic_rows(k, C, self.t, self.a, self.c)[:, : self.n, : self.n]
+        return self.M + A / (np.pi * self.mu * k * k)[:, None, None]
+
     def inertia(self, k):
-        """``M_s + A(k) / (pi mu k**2)`` [-]."""
-        A = aerodynamic_matrix(k, self.a, self.c, self.lift_deficiency)[: self.n, : self.n]
-        return self.M + A / (np.pi * self.mu * k * k)
+        """``M_s + A(k) / (pi mu k**2)`` [-] at one ``k`` [-]."""
+        return self.inertias(np.array([k], dtype=float))[0]
+
+    def zs(self, k):
+        """The k-method eigenvalues ``Z = (1 + i g) / omega**2`` (n_k, n) [s**2] at each ``k`` (n_k,)."""
+        return np.linalg.eigvals(self.Kinv @ self.inertias(k))
 
     def z(self, k):
-        """The k-method eigenvalues ``Z = (1 + i g) / omega**2`` [s**2]."""
-        return np.linalg.eigvals(self.Kinv @ self.inertia(k))
+        """The k-method eigenvalues ``Z`` (n,) [s**2] at one ``k`` [-]."""
+        return self.zs(np.array([k], dtype=float))[0]
 
     def matrix(self, U, omega):
         """Flutter matrix at ``U/(b omega_h)`` [-], ``omega`` [rad/s], g = 0 [1/s**2]."""
@@ -273,7 +332,7 @@ def flutter_matrix(airfoil, U: float, omega: float, flap: str = "held", lift_def
         Circular frequency [rad/s], > 0.
     flap : {"held", "free"}
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default exact Theodorsen.
+        ``k -> C`` [-], called with an array of ``k``; default exact Theodorsen.
 
     Returns
     -------
@@ -315,7 +374,7 @@ def _sweep(sec: _Section, k_min, k_max, n_k):
         raise ValueError(f"invalid n_k = {n_k!r}: need at least 3 points")
     k = np.geomspace(k_min, k_max, int(n_k))
     # track from high k (low speed, branches near the structural modes) to low k
-    Z = np.array([sec.z(kk) for kk in k[::-1]])
+    Z = sec.zs(k[::-1])
     return k, _track(Z)[::-1]
 
 
@@ -332,7 +391,7 @@ def kmethod_sweep(airfoil, flap: str = "held", k_min: float = 0.02, k_max: float
     n_k : int
         Number of sweep points.
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default exact Theodorsen.
+        ``k -> C`` [-], called with an array of ``k``; default exact Theodorsen.
 
     Returns
     -------
@@ -459,7 +518,7 @@ def exact_flutter_speeds(airfoil, U_max: float = 20.0, flap: str = "held", *, k_
     min_frequency_ratio : float
         Crossings with ``omega < min_frequency_ratio * omega_h`` are divergence-like [-].
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default exact Theodorsen.
+        ``k -> C`` [-], called with an array of ``k``; default exact Theodorsen.
 
     Returns
     -------
@@ -494,8 +553,9 @@ def exact_flutter(airfoil, U_max: float = 20.0, flap: str = "held", *, k_min: fl
     tol : float
         Largest acceptable ``sigma_min / sigma_max`` of the flutter matrix at the result [-].
     lift_deficiency : callable, optional
-        ``k -> C`` [-] replacing the exact Theodorsen function (for checking a rational
-        approximation's model against its own frequency-domain twin).
+        ``k -> C`` [-] (called with an array of ``k``) replacing the exact Theodorsen
+        function (for checking a rational approximation's model against its own
+        frequency-domain twin).
 
     Returns
     -------
