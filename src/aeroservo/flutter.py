@@ -57,6 +57,7 @@ If an oscillatory branch (frequency not falling with ``k``) has not reached ``U_
 """
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -343,17 +344,26 @@ def flutter_matrix(airfoil, U: float, omega: float, flap: str = "held", lift_def
 
 
 def _track(Z: np.ndarray) -> np.ndarray:
-    """Reorder the columns of ``Z`` (n_k, n) so that each column follows one branch."""
-    out = Z.copy()
-    for j in range(1, Z.shape[0]):
-        prev = out[j - 1]
+    """Reorder the columns of ``Z`` (n_k, n) so that each column follows one branch.
+
+    At each step the branches are matched to the new eigenvalues by the least total relative
+    distance to a linear prediction. With two or three branches the assignment is found by
+    trying every permutation on Python scalars (faster than array calls for so few); ties keep
+    the first permutation in lexicographic order (the identity first).
+    """
+    n = Z.shape[1]
+    perms = list(itertools.permutations(range(n)))
+    rows = Z.tolist()
+    out = [rows[0]]
+    for j in range(1, len(rows)):
+        prev, new = out[j - 1], rows[j]
         # predictor: linear extrapolation once two points exist
-        pred = prev if j < 2 else 2 * prev - out[j - 2]
-        scale = np.abs(prev)[:, None] + np.abs(Z[j])[None, :]
-        cost = np.abs(pred[:, None] - Z[j][None, :]) / scale
-        rows, cols = optimize.linear_sum_assignment(cost)
-        out[j, rows] = Z[j, cols]
-    return out
+        pred = prev if j < 2 else [2 * p - q for p, q in zip(prev, out[j - 2])]
+        size = [abs(z) for z in new]
+        cost = [[abs(pred[i] - new[m]) / (abs(prev[i]) + size[m]) for m in range(n)] for i in range(n)]
+        best = min(perms, key=lambda perm: sum(cost[i][m] for i, m in enumerate(perm)))
+        out.append([new[m] for m in best])
+    return np.array(out, dtype=complex).reshape(Z.shape)
 
 
 def _to_gU(Z, k, omega_h):
@@ -451,6 +461,21 @@ def _polish(sec: _Section, U, omega):
     return U, omega
 
 
+def _sign_changes(g: np.ndarray) -> list[tuple[int, int]]:
+    """``(branch, j)`` of every sweep interval ``[j, j + 1]`` where ``g`` (n_k, n) [-] changes sign.
+
+    Both ends must be finite and not both zero; an interval ending on an exact zero is left to
+    the next one (unless it is the last). Ordered by branch, then ``j``.
+    """
+    g0, g1 = g[:-1], g[1:]
+    with np.errstate(invalid="ignore"):
+        change = np.isfinite(g0) & np.isfinite(g1) & ~(g0 * g1 > 0) & ~((g0 == 0) & (g1 == 0))
+    not_last = np.arange(len(g) - 1)[:, None] + 2 < len(g)
+    change &= ~((g1 == 0) & not_last)
+    branch, j = np.nonzero(change.T)
+    return list(zip(branch.tolist(), j.tolist()))
+
+
 def _crossings(sec: _Section, U_max, k_min, k_max, n_k, min_frequency_ratio):
     if not (U_max > 0):
         raise ValueError(f"invalid U_max = {U_max!r}: must be > 0")
@@ -472,31 +497,25 @@ def _crossings(sec: _Section, U_max, k_min, k_max, n_k, min_frequency_ratio):
             k, Z = _sweep(sec, k_new, k_max, n_new)
             g, U, omega = _to_gU(Z, k, omega_h)
     rows = []
-    for br in range(Z.shape[1]):
-        gb = g[:, br]
-        for j in range(len(k) - 1):
-            g0, g1 = gb[j], gb[j + 1]
-            if not (np.isfinite(g0) and np.isfinite(g1)) or g0 * g1 > 0 or (g0 == 0 and g1 == 0):
-                continue
-            if g1 == 0 and j + 2 < len(k):
-                continue  # counted in the next interval
-            try:
-                kf, zf = _refine(sec, k[j], k[j + 1], Z[j, br], Z[j + 1, br])
-            except ValueError:
-                continue  # branch switched inside the bracket; not a clean crossing
-            if zf.real <= 0:
-                continue
-            wf = 1.0 / np.sqrt(zf.real)
-            Uf = wf / (kf * omega_h)
-            # direction with respect to airspeed: dg/dU = (dg/dk) / (dU/dk)
-            dU = U[j + 1, br] - U[j, br]
-            slope = (g1 - g0) / dU if dU != 0 else np.nan
-            direction = "onset" if slope > 0 else "offset"
-            low = wf < min_frequency_ratio * omega_h or j == 0
-            rows.append({
-                "U": Uf, "frequency": wf, "reduced_frequency": kf, "direction": direction,
-                "kind": "divergence-like" if low else "flutter", "branch": br, "g_slope": slope,
-            })
+    for br, j in _sign_changes(g):
+        g0, g1 = g[j, br], g[j + 1, br]
+        try:
+            kf, zf = _refine(sec, k[j], k[j + 1], Z[j, br], Z[j + 1, br])
+        except ValueError:
+            continue  # branch switched inside the bracket; not a clean crossing
+        if zf.real <= 0:
+            continue
+        wf = 1.0 / np.sqrt(zf.real)
+        Uf = wf / (kf * omega_h)
+        # direction with respect to airspeed: dg/dU = (dg/dk) / (dU/dk)
+        dU = U[j + 1, br] - U[j, br]
+        slope = (g1 - g0) / dU if dU != 0 else np.nan
+        direction = "onset" if slope > 0 else "offset"
+        low = wf < min_frequency_ratio * omega_h or j == 0
+        rows.append({
+            "U": Uf, "frequency": wf, "reduced_frequency": kf, "direction": direction,
+            "kind": "divergence-like" if low else "flutter", "branch": br, "g_slope": slope,
+        })
     cross = pd.DataFrame(rows, columns=_CROSSING_COLUMNS)
     cross = cross[cross["U"] <= U_max].sort_values("U", ignore_index=True)
     return k, Z, cross
