@@ -5,15 +5,17 @@ import pytest
 from scipy import optimize, special
 
 import aeroservo
-from aeroservo import Airfoil
+from aeroservo import JONES_WAGNER, Airfoil, flutter
 from aeroservo.flutter import (
     ExactFlutterResult,
+    aerodynamic_matrices,
     aerodynamic_matrix,
     exact_flutter,
     exact_flutter_speeds,
     exact_flutter_table,
     flutter_matrix,
     kmethod_sweep,
+    structural_matrices,
 )
 from aeroservo.stability import boundaries_table
 
@@ -312,3 +314,75 @@ def test_kmethod_sweep_is_the_oracles_sweep_and_brackets_its_flutter_point():
     assert g[j - 1, branch] * g[j, branch] < 0
     with pytest.raises(ValueError, match="k range"):
         kmethod_sweep(af, k_min=3.0, k_max=0.02)
+
+
+# ------------------------------------------------------------------------------------------
+# The batched k sweep against the scalar functions
+# ------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("a, c", [(-0.4, 0.6), (0.1, 0.8), (-0.7, 0.3)])
+def test_aerodynamic_matrices_equal_the_scalar_matrix_at_every_k(a, c):
+    k = np.geomspace(1e-3, 5.0, 57)
+    batched = aerodynamic_matrices(k, a, c)
+    assert batched.shape == (57, 3, 3)
+    for kk, A in zip(k, batched):
+        scalar = aerodynamic_matrix(kk, a, c)
+        np.testing.assert_allclose(A, scalar, rtol=0, atol=1e-15 * np.abs(scalar).max())
+    jones = lambda kk: JONES_WAGNER.lift_deficiency(1j * kk)  # noqa: E731
+    np.testing.assert_allclose(aerodynamic_matrices(k, a, c, jones)[7], aerodynamic_matrix(k[7], a, c, jones),
+                               rtol=0, atol=1e-15 * np.abs(batched[7]).max())
+
+
+def test_aerodynamic_matrices_bad_input_and_constant_lift_deficiency():
+    k = np.array([0.1, 0.5])
+    quasi_steady = aerodynamic_matrices(k, -0.4, 0.6, lambda kk: 1.0)  # a constant C is broadcast
+    np.testing.assert_array_equal(quasi_steady[1], aerodynamic_matrix(0.5, -0.4, 0.6, lambda kk: 1.0))
+    for bad in ([0.1, 0.0], [0.1, np.nan], [[0.1, 0.2]], [-1.0]):
+        with pytest.raises(ValueError, match="invalid k"):
+            aerodynamic_matrices(bad, -0.4, 0.6)
+    with pytest.raises(ValueError, match="invalid k.*scalar"):
+        aerodynamic_matrix(k, -0.4, 0.6)
+    with pytest.raises(ValueError, match="invalid lift_deficiency: returned shape"):
+        aerodynamic_matrices(k, -0.4, 0.6, lambda kk: np.ones(3))
+
+
+@pytest.mark.parametrize("flap", ["held", "free"])
+def test_kmethod_sweep_equals_the_scalar_eigenproblem_at_every_k(flap):
+    """Each sweep row holds the eigenvalues of K^-1 [M + A(k)/(pi mu k^2)] built from the scalar functions."""
+    af = Airfoil(a_e=-0.3)
+    k, Z = kmethod_sweep(af, flap, n_k=60)
+    M, K = structural_matrices(af, flap)
+    n = M.shape[0]
+    for kk, row in zip(k, Z):
+        inertia = M + aerodynamic_matrix(kk, af.a_e, af.c)[:n, :n] / (np.pi * af.mu * kk * kk)
+        scalar = np.linalg.eigvals(np.linalg.inv(K) @ inertia)
+        # the same set; the sweep orders it by branch
+        np.testing.assert_allclose(np.sort_complex(row), np.sort_complex(scalar), rtol=1e-15, atol=0)
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_track_follows_branches_through_shuffled_columns(n):
+    """Branches whose real parts cross (all at k = 0.5) come out one per column, however shuffled."""
+    k = np.linspace(0.0, 1.0, 200)
+    truth = np.stack([(1.0 + m) * (1 - k) + (2.5 - m) * k + 1j * (0.2 * m + 0.1) for m in range(n)], axis=1)
+    shuffled = np.array([row[np.random.default_rng(j).permutation(n)] for j, row in enumerate(truth)])
+    shuffled[0] = truth[0]  # the first row fixes the branch numbering
+    np.testing.assert_array_equal(flutter._track(shuffled), truth)
+
+
+def test_sign_changes_are_the_intervals_of_the_scalar_rule():
+    rng = np.random.default_rng(3)
+    g = rng.choice([-1.0, -0.5, 0.0, 0.5, 1.0, np.nan], size=(40, 3))
+    g[-1, 0], g[-2, 0] = 0.0, 1.0  # an interval that ends on an exact zero at the last point
+    expected = []
+    for br in range(g.shape[1]):
+        for j in range(len(g) - 1):
+            g0, g1 = g[j, br], g[j + 1, br]
+            if not (np.isfinite(g0) and np.isfinite(g1)) or g0 * g1 > 0 or (g0 == 0 and g1 == 0):
+                continue
+            if g1 == 0 and j + 2 < len(g):
+                continue
+            expected.append((br, j))
+    assert flutter._sign_changes(g) == expected
+    assert (0, len(g) - 2) in expected
