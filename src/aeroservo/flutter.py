@@ -361,7 +361,10 @@ def _track(Z: np.ndarray) -> np.ndarray:
         pred = prev if j < 2 else [2 * p - q for p, q in zip(prev, out[j - 2])]
         size = [abs(z) for z in new]
         cost = [[abs(pred[i] - new[m]) / (abs(prev[i]) + size[m]) for m in range(n)] for i in range(n)]
-        best = min(perms, key=lambda perm: sum(cost[i][m] for i, m in enumerate(perm)))
+        if n == 2:  # the same choice as the general rule below, without its calls
+            best = (1, 0) if cost[0][1] + cost[1][0] < cost[0][0] + cost[1][1] else (0, 1)
+        else:
+            best = min(perms, key=lambda perm: sum(cost[i][m] for i, m in enumerate(perm)))
         out.append([new[m] for m in best])
     return np.array(out, dtype=complex).reshape(Z.shape)
 
