@@ -152,8 +152,9 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
         Flap hinge [semichords].
     lift_deficiency : callable, optional
         ``k -> C`` [-] (called with an array of ``k``); default the exact
-        :func:`~aeroservo.theodorsen.theodorsen_function`. (A rational approximation, e.g. ``lambda k: JONES_WAGNER.lift_deficiency(1j * k)``,
-        turns the oracle into an exact frequency-domain twin of a lag-state model.)
+        :func:`~aeroservo.theodorsen.theodorsen_function`. (A rational approximation, e.g.
+        ``lambda k: JONES_WAGNER.lift_deficiency(1j * k)``, turns the oracle into an exact
+        frequency-domain twin of a lag-state model.)
 
     Returns
     -------
