@@ -57,6 +57,7 @@ If an oscillatory branch (frequency not falling with ``k``) has not reached ``U_
 """
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -69,6 +70,7 @@ __all__ = [
     "FLAP_CONDITIONS",
     "ExactFlutterResult",
     "aerodynamic_matrix",
+    "aerodynamic_matrices",
     "structural_matrices",
     "flutter_matrix",
     "kmethod_sweep",
@@ -149,9 +151,10 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
     c : float
         Flap hinge [semichords].
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default the exact :func:`~aeroservo.theodorsen.theodorsen_function`.
-        (A rational approximation, e.g. ``lambda k: JONES_WAGNER.lift_deficiency(1j * k)``,
-        turns the oracle into an exact frequency-domain twin of a lag-state model.)
+        ``k -> C`` [-] (called with an array of ``k``); default the exact
+        :func:`~aeroservo.theodorsen.theodorsen_function`. (A rational approximation, e.g.
+        ``lambda k: JONES_WAGNER.lift_deficiency(1j * k)``, turns the oracle into an exact
+        frequency-domain twin of a lag-state model.)
 
     Returns
     -------
@@ -172,13 +175,57 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
         M_beta  = -[(-2 T9 - T1 + T4 (a - 1/2)) D alpha + 2 T13 D^2 alpha
                     + (T5 - T4 T10)/pi beta - T4 T11/(2 pi) D beta - T3/pi D^2 beta
                     - T1 D^2 h] - T12 C q3
+
+    :func:`aerodynamic_matrices` is the same for an array of ``k``; this is its one-``k`` case.
     """
+    if np.ndim(k) != 0:
+        raise ValueError(f"invalid k = {k!r}: must be a scalar (aerodynamic_matrices takes an array)")
+    return aerodynamic_matrices(np.array([k], dtype=float), a, c, lift_deficiency)[0]
+
+
+def aerodynamic_matrices(k, a: float, c: float, lift_deficiency=None) -> np.ndarray:
+    """:func:`aerodynamic_matrix` at every reduced frequency of an array, in one pass.
+
+    Parameters
+    ----------
+    k : array_like, shape (n_k,)
+        Reduced frequencies ``omega b / U`` [-], each finite and > 0.
+    a, c : float
+        Elastic axis and flap hinge [semichords from mid-chord].
+    lift_deficiency : callable, optional
+        ``k -> C`` [-] applied to the whole array (it must accept one); default the exact
+        :func:`~aeroservo.theodorsen.theodorsen_function`. A constant return is broadcast.
+
+    Returns
+    -------
+    ndarray of complex, shape (n_k, 3, 3)
+        ``A(k[j])`` of :func:`aerodynamic_matrix` at each ``k[j]`` [-].
+    """
+    k = np.asarray(k, dtype=float)
+    if k.ndim != 1 or not np.all(np.isfinite(k) & (k > 0)):
+        raise ValueError(f"invalid k = {k!r}: need a 1-D array of finite reduced frequencies > 0")
+    return _aerodynamic_rows(k, _lift_deficiency_at(k, lift_deficiency), t_functions(c, a), a, c)
+
+
+def _lift_deficiency_at(k: np.ndarray, lift_deficiency) -> np.ndarray:
+    """``C(k)`` (n_k,) [-]: exact Theodorsen, or ``lift_deficiency(k)`` (a constant is broadcast)."""
+    if lift_deficiency is None:
+        return np.asarray(theodorsen_function(k), dtype=complex)
+    C = np.asarray(lift_deficiency(k), dtype=complex)
+    try:
+        return np.broadcast_to(C, k.shape)
+    except ValueError:
+        raise ValueError(f"invalid lift_deficiency: returned shape {C.shape} for k of shape {k.shape}; "
+                         "it must accept an array of k and return one C per k") from None
+
+
+def _aerodynamic_rows(k: np.ndarray, C: np.ndarray, t, a: float, c: float) -> np.ndarray:
+    """``A(k)`` (n_k, 3, 3) [-] from ``k`` (n_k,), ``C(k)`` (n_k,) and the T-functions ``t``."""
     pi = np.pi
-    t = t_functions(c, a)
-    C = complex(theodorsen_function(k) if lift_deficiency is None else lift_deficiency(k))
     D = 1j * k
     D2 = -k * k
-    # upwash row (h, alpha, beta)
+    one = np.ones_like(k)
+    # upwash row (h, alpha, beta), shape (3, n_k)
     q3 = np.array([D, 1.0 + (0.5 - a) * D, t.T10 / pi + t.T11 / (2 * pi) * D])
     lift_b = -np.array([
         pi * D2,
@@ -188,14 +235,15 @@ def aerodynamic_matrix(k: float, a: float, c: float, lift_deficiency=None) -> np
     m_alpha = -np.array([
         -a * pi * D2,
         pi * (0.5 - a) * D + pi * (0.125 + a * a) * D2,
-        (t.T4 + t.T10) + (t.T1 - t.T8 - (c - a) * t.T4 + 0.5 * t.T11) * D - (t.T7 + (c - a) * t.T1) * D2,
+        (t.T4 + t.T10) * one + (t.T1 - t.T8 - (c - a) * t.T4 + 0.5 * t.T11) * D - (t.T7 + (c - a) * t.T1) * D2,
     ]) + 2 * pi * (a + 0.5) * C * q3
     m_beta = -np.array([
         -t.T1 * D2,
         (-2 * t.T9 - t.T1 + t.T4 * (a - 0.5)) * D + 2 * t.T13 * D2,
-        (t.T5 - t.T4 * t.T10) / pi - t.T4 * t.T11 / (2 * pi) * D - t.T3 / pi * D2,
+        (t.T5 - t.T4 * t.T10) / pi * one - t.T4 * t.T11 / (2 * pi) * D - t.T3 / pi * D2,
     ]) - t.T12 * C * q3
-    return np.array([lift_b, m_alpha, m_beta], dtype=complex)
+    # (row, column, k) -> (k, row, column)
+    return np.ascontiguousarray(np.array([lift_b, m_alpha, m_beta], dtype=complex).transpose(2, 0, 1))
 
 
 def structural_matrices(airfoil, flap: str = "held") -> tuple[np.ndarray, np.ndarray]:
@@ -228,7 +276,10 @@ def structural_matrices(airfoil, flap: str = "held") -> tuple[np.ndarray, np.nda
 
 
 class _Section:
-    """The harmonic problem of one section and flap condition (internal)."""
+    """The harmonic problem of one section and flap condition (internal).
+
+    The T-functions depend on the section alone, so they are computed once here, not per ``k``.
+    """
 
     def __init__(self, airfoil, flap, lift_deficiency):
         _check_flap(flap)
@@ -239,17 +290,27 @@ class _Section:
         self.mu = float(airfoil.mu)
         self.a = float(airfoil.a_e)
         self.c = float(airfoil.c)
+        self.t = t_functions(self.c, self.a)
         self.omega_h = float(airfoil.omega_h)
         self.lift_deficiency = lift_deficiency
 
+    def inertias(self, k):
+        """``M_s + A(k) / (pi mu k**2)`` (n_k, n, n) [-] at each ``k`` (n_k,) [-]."""
+        C = _lift_deficiency_at(k, self.lift_deficiency)
+        A = _aerodynamic_rows(k, C, self.t, self.a, self.c)[:, : self.n, : self.n]
+        return self.M + A / (np.pi * self.mu * k * k)[:, None, None]
+
     def inertia(self, k):
-        """``M_s + A(k) / (pi mu k**2)`` [-]."""
-        A = aerodynamic_matrix(k, self.a, self.c, self.lift_deficiency)[: self.n, : self.n]
-        return self.M + A / (np.pi * self.mu * k * k)
+        """``M_s + A(k) / (pi mu k**2)`` [-] at one ``k`` [-]."""
+        return self.inertias(np.array([k], dtype=float))[0]
+
+    def zs(self, k):
+        """The k-method eigenvalues ``Z = (1 + i g) / omega**2`` (n_k, n) [s**2] at each ``k`` (n_k,)."""
+        return np.linalg.eigvals(self.Kinv @ self.inertias(k))
 
     def z(self, k):
-        """The k-method eigenvalues ``Z = (1 + i g) / omega**2`` [s**2]."""
-        return np.linalg.eigvals(self.Kinv @ self.inertia(k))
+        """The k-method eigenvalues ``Z`` (n,) [s**2] at one ``k`` [-]."""
+        return self.zs(np.array([k], dtype=float))[0]
 
     def matrix(self, U, omega):
         """Flutter matrix at ``U/(b omega_h)`` [-], ``omega`` [rad/s], g = 0 [1/s**2]."""
@@ -273,7 +334,7 @@ def flutter_matrix(airfoil, U: float, omega: float, flap: str = "held", lift_def
         Circular frequency [rad/s], > 0.
     flap : {"held", "free"}
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default exact Theodorsen.
+        ``k -> C`` [-], called with an array of ``k``; default exact Theodorsen.
 
     Returns
     -------
@@ -284,17 +345,29 @@ def flutter_matrix(airfoil, U: float, omega: float, flap: str = "held", lift_def
 
 
 def _track(Z: np.ndarray) -> np.ndarray:
-    """Reorder the columns of ``Z`` (n_k, n) so that each column follows one branch."""
-    out = Z.copy()
-    for j in range(1, Z.shape[0]):
-        prev = out[j - 1]
+    """Reorder the columns of ``Z`` (n_k, n) so that each column follows one branch.
+
+    At each step the branches are matched to the new eigenvalues by the least total relative
+    distance to a linear prediction. With two or three branches the assignment is found by
+    trying every permutation on Python scalars (faster than array calls for so few); ties keep
+    the first permutation in lexicographic order (the identity first).
+    """
+    n = Z.shape[1]
+    perms = list(itertools.permutations(range(n)))
+    rows = Z.tolist()
+    out = [rows[0]]
+    for j in range(1, len(rows)):
+        prev, new = out[j - 1], rows[j]
         # predictor: linear extrapolation once two points exist
-        pred = prev if j < 2 else 2 * prev - out[j - 2]
-        scale = np.abs(prev)[:, None] + np.abs(Z[j])[None, :]
-        cost = np.abs(pred[:, None] - Z[j][None, :]) / scale
-        rows, cols = optimize.linear_sum_assignment(cost)
-        out[j, rows] = Z[j, cols]
-    return out
+        pred = prev if j < 2 else [2 * p - q for p, q in zip(prev, out[j - 2])]
+        size = [abs(z) for z in new]
+        cost = [[abs(pred[i] - new[m]) / (abs(prev[i]) + size[m]) for m in range(n)] for i in range(n)]
+        if n == 2:  # the same choice as the general rule below, without its calls
+            best = (1, 0) if cost[0][1] + cost[1][0] < cost[0][0] + cost[1][1] else (0, 1)
+        else:
+            best = min(perms, key=lambda perm: sum(cost[i][m] for i, m in enumerate(perm)))
+        out.append([new[m] for m in best])
+    return np.array(out, dtype=complex).reshape(Z.shape)
 
 
 def _to_gU(Z, k, omega_h):
@@ -315,7 +388,7 @@ def _sweep(sec: _Section, k_min, k_max, n_k):
         raise ValueError(f"invalid n_k = {n_k!r}: need at least 3 points")
     k = np.geomspace(k_min, k_max, int(n_k))
     # track from high k (low speed, branches near the structural modes) to low k
-    Z = np.array([sec.z(kk) for kk in k[::-1]])
+    Z = sec.zs(k[::-1])
     return k, _track(Z)[::-1]
 
 
@@ -332,7 +405,7 @@ def kmethod_sweep(airfoil, flap: str = "held", k_min: float = 0.02, k_max: float
     n_k : int
         Number of sweep points.
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default exact Theodorsen.
+        ``k -> C`` [-], called with an array of ``k``; default exact Theodorsen.
 
     Returns
     -------
@@ -392,6 +465,21 @@ def _polish(sec: _Section, U, omega):
     return U, omega
 
 
+def _sign_changes(g: np.ndarray) -> list[tuple[int, int]]:
+    """``(branch, j)`` of every sweep interval ``[j, j + 1]`` where ``g`` (n_k, n) [-] changes sign.
+
+    Both ends must be finite and not both zero; an interval ending on an exact zero is left to
+    the next one (unless it is the last). Ordered by branch, then ``j``.
+    """
+    g0, g1 = g[:-1], g[1:]
+    with np.errstate(invalid="ignore"):
+        change = np.isfinite(g0) & np.isfinite(g1) & ~(g0 * g1 > 0) & ~((g0 == 0) & (g1 == 0))
+    not_last = np.arange(len(g) - 1)[:, None] + 2 < len(g)
+    change &= ~((g1 == 0) & not_last)
+    branch, j = np.nonzero(change.T)
+    return list(zip(branch.tolist(), j.tolist()))
+
+
 def _crossings(sec: _Section, U_max, k_min, k_max, n_k, min_frequency_ratio):
     if not (U_max > 0):
         raise ValueError(f"invalid U_max = {U_max!r}: must be > 0")
@@ -413,31 +501,25 @@ def _crossings(sec: _Section, U_max, k_min, k_max, n_k, min_frequency_ratio):
             k, Z = _sweep(sec, k_new, k_max, n_new)
             g, U, omega = _to_gU(Z, k, omega_h)
     rows = []
-    for br in range(Z.shape[1]):
-        gb = g[:, br]
-        for j in range(len(k) - 1):
-            g0, g1 = gb[j], gb[j + 1]
-            if not (np.isfinite(g0) and np.isfinite(g1)) or g0 * g1 > 0 or (g0 == 0 and g1 == 0):
-                continue
-            if g1 == 0 and j + 2 < len(k):
-                continue  # counted in the next interval
-            try:
-                kf, zf = _refine(sec, k[j], k[j + 1], Z[j, br], Z[j + 1, br])
-            except ValueError:
-                continue  # branch switched inside the bracket; not a clean crossing
-            if zf.real <= 0:
-                continue
-            wf = 1.0 / np.sqrt(zf.real)
-            Uf = wf / (kf * omega_h)
-            # direction with respect to airspeed: dg/dU = (dg/dk) / (dU/dk)
-            dU = U[j + 1, br] - U[j, br]
-            slope = (g1 - g0) / dU if dU != 0 else np.nan
-            direction = "onset" if slope > 0 else "offset"
-            low = wf < min_frequency_ratio * omega_h or j == 0
-            rows.append({
-                "U": Uf, "frequency": wf, "reduced_frequency": kf, "direction": direction,
-                "kind": "divergence-like" if low else "flutter", "branch": br, "g_slope": slope,
-            })
+    for br, j in _sign_changes(g):
+        g0, g1 = g[j, br], g[j + 1, br]
+        try:
+            kf, zf = _refine(sec, k[j], k[j + 1], Z[j, br], Z[j + 1, br])
+        except ValueError:
+            continue  # branch switched inside the bracket; not a clean crossing
+        if zf.real <= 0:
+            continue
+        wf = 1.0 / np.sqrt(zf.real)
+        Uf = wf / (kf * omega_h)
+        # direction with respect to airspeed: dg/dU = (dg/dk) / (dU/dk)
+        dU = U[j + 1, br] - U[j, br]
+        slope = (g1 - g0) / dU if dU != 0 else np.nan
+        direction = "onset" if slope > 0 else "offset"
+        low = wf < min_frequency_ratio * omega_h or j == 0
+        rows.append({
+            "U": Uf, "frequency": wf, "reduced_frequency": kf, "direction": direction,
+            "kind": "divergence-like" if low else "flutter", "branch": br, "g_slope": slope,
+        })
     cross = pd.DataFrame(rows, columns=_CROSSING_COLUMNS)
     cross = cross[cross["U"] <= U_max].sort_values("U", ignore_index=True)
     return k, Z, cross
@@ -459,7 +541,7 @@ def exact_flutter_speeds(airfoil, U_max: float = 20.0, flap: str = "held", *, k_
     min_frequency_ratio : float
         Crossings with ``omega < min_frequency_ratio * omega_h`` are divergence-like [-].
     lift_deficiency : callable, optional
-        ``k -> C`` [-]; default exact Theodorsen.
+        ``k -> C`` [-], called with an array of ``k``; default exact Theodorsen.
 
     Returns
     -------
@@ -494,8 +576,9 @@ def exact_flutter(airfoil, U_max: float = 20.0, flap: str = "held", *, k_min: fl
     tol : float
         Largest acceptable ``sigma_min / sigma_max`` of the flutter matrix at the result [-].
     lift_deficiency : callable, optional
-        ``k -> C`` [-] replacing the exact Theodorsen function (for checking a rational
-        approximation's model against its own frequency-domain twin).
+        ``k -> C`` [-] (called with an array of ``k``) replacing the exact Theodorsen
+        function (for checking a rational approximation's model against its own
+        frequency-domain twin).
 
     Returns
     -------
