@@ -41,3 +41,14 @@ def _built_tree(tmp_path_factory) -> Path:
 def built_project(_built_tree, tmp_path) -> Path:
     """A private copy of the fully built project (the default target up to date), to change freely."""
     return copy_project(_built_tree, tmp_path / "project")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The modules with SLURM or slow tests first, each module's tests kept together and in order:
+    pytest-xdist (``-n``, pyproject.toml) deals out whole modules in this order, so the longest
+    start at once on their own workers and the short ones fill in around them."""
+    marks = {}
+    for item in items:
+        marks.setdefault(item.path, set()).update(mark.name for mark in item.iter_markers())
+    rank = {path: 0 if "slurm" in names else 1 if "slow" in names else 2 for path, names in marks.items()}
+    items.sort(key=lambda item: rank[item.path])
