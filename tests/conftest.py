@@ -45,8 +45,9 @@ def built_project(_built_tree, tmp_path) -> Path:
 
 def pytest_collection_modifyitems(session, config, items):
     """The modules with SLURM or slow tests first, each module's tests kept together and in order:
-    pytest-xdist (``-n``, pyproject.toml) deals out whole modules in this order, so the longest
-    start at once on their own workers and the short ones fill in around them."""
+    pytest-xdist (``-n logical --dist loadfile --no-loadscope-reorder``, pyproject.toml) deals out
+    whole modules in this order, so the longest start at once on their own workers and the short
+    ones fill in around them."""
     marks = {}
     for item in items:
         marks.setdefault(item.path, set()).update(mark.name for mark in item.iter_markers())
