@@ -319,9 +319,8 @@ COST_GRID_MODEL = COST_GRID_FIGURES
 
 
 def _cost_grid_chunk_count(wildcards):
-    return STUDIES[wildcards.root]["config"]["cost_grid"][COST_GRID_MODEL[wildcards.fig]][
-        "chunks"
-    ]
+    study_config = STUDIES[wildcards.root]["config"]
+    return study_config["cost_grid"][COST_GRID_MODEL[wildcards.fig]]["chunks"]
 
 
 def cost_grid_threads(wildcards):
