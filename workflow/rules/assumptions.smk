@@ -22,9 +22,9 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
             f"results/logs/assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}.log",
         benchmark:
             f"results/benchmarks/assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}.tsv"
-        # long jobs (then the sweep and the report), started early but after the jobs whose
-        # tables the paper's figure job waits for (priority 10: that job's chain is the longer)
-        priority: 5
+        # long jobs (then the sweep and the report), started after the tables the paper's
+        # figure job waits for (that job's chain is the longer)
+        priority: PRIORITY_VARIANTS
         conda:
             ENV
         params:

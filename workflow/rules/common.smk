@@ -414,3 +414,10 @@ wildcard_constraints:
 
 # Every rule names the pinned environment; it is used only with `--sdm conda` (see the README).
 ENV = "../envs/aeroservo.yaml"
+
+# Job priorities (workflow/README.md, "Speed"): the paper's figure job, and the long jobs whose
+# tables it waits for, first; then the small tables it waits for; then the assumption variants (the
+# sweep's chain is shorter); the studies and everything else last.
+PRIORITY_FIGURE_PATH = 10
+PRIORITY_FIGURE_INPUTS = 8
+PRIORITY_VARIANTS = 5

@@ -47,6 +47,7 @@ rule cost_grid:
         "{root}/logs/{fig}_cost_grid.log",
     benchmark:
         "{root}/benchmarks/cost_grid_{fig}.tsv"
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     threads: cost_grid_threads
@@ -71,6 +72,7 @@ rule aircraft_pole_zero:
         "{root}/logs/aircraft_pole_zero.log",
     benchmark:
         "{root}/benchmarks/aircraft_pole_zero.tsv"
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     params:
@@ -92,6 +94,7 @@ rule airfoil_pole_zero:
         "{root}/logs/airfoil_pole_zero.log",
     benchmark:
         "{root}/benchmarks/airfoil_pole_zero.tsv"
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     params:

@@ -15,6 +15,7 @@ rule fig01:
         "{root}/logs/fig01.log",
     benchmark:
         "{root}/benchmarks/fig01.tsv"
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     params:
@@ -171,8 +172,8 @@ for _root, _study in STUDIES.items():
             f"{_root}/logs/figures_{_study['name']}.log",
         benchmark:
             f"{_root}/benchmarks/figures_{_study['name']}.tsv"
-        # the report waits for it: started as soon as its tables are there
-        priority: 10
+        # the report waits for the paper's: started as soon as its tables are there
+        priority: PRIORITY_FIGURE_PATH if _root == PAPER_ROOT else 0
         conda:
             ENV
         params:

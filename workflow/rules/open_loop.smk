@@ -13,8 +13,8 @@ rule aircraft_open_loop_boundaries:
         "{root}/logs/aircraft_open_loop_boundaries.log",
     benchmark:
         "{root}/benchmarks/aircraft_open_loop_boundaries.tsv"
-    # the longest job the figure job waits for: started first (workflow/README.md, "Speed")
-    priority: 10
+    # the longest job the figure job waits for
+    priority: PRIORITY_FIGURE_PATH
     conda:
         ENV
     params:
@@ -55,7 +55,7 @@ for _root, _study in STUDIES.items():
             f"{_root}/logs/airfoil_boundaries.log",
         benchmark:
             f"{_root}/benchmarks/airfoil_boundaries.tsv"
-        priority: 10
+        priority: PRIORITY_FIGURE_PATH if _root == PAPER_ROOT else 0
         conda:
             ENV
         params:

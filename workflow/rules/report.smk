@@ -56,6 +56,8 @@ rule rulegraph:
         "results/logs/rulegraph.log",
     benchmark:
         "results/benchmarks/rulegraph.tsv"
+    # needs no data: run while the tables are made, not at the end before the report
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     script:

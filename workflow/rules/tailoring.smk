@@ -14,6 +14,7 @@ rule airfoil_tailoring:
         "{root}/logs/airfoil_tailoring.log",
     benchmark:
         "{root}/benchmarks/airfoil_tailoring.tsv"
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     params:
@@ -39,6 +40,7 @@ rule aircraft_tailoring:
         "{root}/logs/aircraft_tailoring.log",
     benchmark:
         "{root}/benchmarks/aircraft_tailoring.tsv"
+    priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
     params:
