@@ -14,5 +14,5 @@ def test_readme_example_runs():
     text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
     namespace = {}
-    exec("import numpy as np\n" + "\n".join(blocks), namespace)  # noqa: S102 - our own README
+    exec("\n".join(blocks), namespace)  # noqa: S102 - our own README, run as written
     assert namespace["law"].status == "ok"
