@@ -11,15 +11,18 @@ CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 from aeroservo.contracts import TABLE_IDS  # noqa: E402
 
 # Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
-# tailoring history (Fig. 7's table), and the job that writes it writes Fig. 9's root loci too
-# (every data file a job writes is a target: a deleted one is rebuilt).
-DATA_READ_FROM = {"fig08": ["fig07", "fig09"]}
+# tailoring history (Fig. 7's table).
+DATA_READ_FROM = {"fig08": ["fig07"]}
+# Figures whose tables one job writes together (rule airfoil_tailoring: Fig. 7's history and
+# Fig. 9's root loci); every table a job writes is a target, so that a deleted one is rebuilt.
+WRITTEN_TOGETHER = [{"fig07", "fig09"}]
 
 
 def study_data(root):
-    """Every data file a study's figures need (the paper's tree: all of TABLE_IDS)."""
+    """Every data file a study's jobs write (the paper's tree: all of TABLE_IDS)."""
     figures = {Path(path).stem.split("_")[0] for path in study_figures(root)}
     figures |= {other for fig in figures for other in DATA_READ_FROM.get(fig, [])}
+    figures |= {other for group in WRITTEN_TOGETHER if group & figures for other in group}
     tables = [
         table
         for table in TABLE_IDS
