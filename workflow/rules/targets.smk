@@ -13,7 +13,7 @@ from aeroservo.contracts import TABLE_IDS  # noqa: E402
 # Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
 # tailoring history (Fig. 7's table).
 DATA_READ_FROM = {"fig08": ["fig07"]}
-# Figures whose tables one job writes together (rule airfoil_tailoring: Fig. 7's history and
+# Figures whose tables one job writes together (the airfoil's tailoring job: Fig. 7's history and
 # Fig. 9's root loci); every table a job writes is a target, so that a deleted one is rebuilt.
 WRITTEN_TOGETHER = [{"fig07", "fig09"}]
 
