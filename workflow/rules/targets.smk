@@ -22,7 +22,9 @@ def study_data(root):
     """Every data file a study's jobs write (the paper's tree: all of TABLE_IDS)."""
     figures = {Path(path).stem.split("_")[0] for path in study_figures(root)}
     figures |= {other for fig in figures for other in DATA_READ_FROM.get(fig, [])}
-    figures |= {other for group in WRITTEN_TOGETHER if group & figures for other in group}
+    figures |= {
+        other for group in WRITTEN_TOGETHER if group & figures for other in group
+    }
     tables = [
         table
         for table in TABLE_IDS
