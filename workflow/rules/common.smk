@@ -421,3 +421,8 @@ ENV = "../envs/aeroservo.yaml"
 PRIORITY_FIGURE_PATH = 10
 PRIORITY_FIGURE_INPUTS = 8
 PRIORITY_VARIANTS = 5
+
+
+def figure_path_priority(root):
+    """Priority of a per-study job on the figure path: first in the paper's tree, last in a study's."""
+    return PRIORITY_FIGURE_PATH if root == PAPER_ROOT else 0

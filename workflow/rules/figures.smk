@@ -173,7 +173,7 @@ for _root, _study in STUDIES.items():
         benchmark:
             f"{_root}/benchmarks/figures_{_study['name']}.tsv"
         # the report waits for the paper's: started as soon as its tables are there
-        priority: PRIORITY_FIGURE_PATH if _root == PAPER_ROOT else 0
+        priority: figure_path_priority(_root)
         conda:
             ENV
         params:

@@ -55,7 +55,7 @@ for _root, _study in STUDIES.items():
             f"{_root}/logs/airfoil_boundaries.log",
         benchmark:
             f"{_root}/benchmarks/airfoil_boundaries.tsv"
-        priority: PRIORITY_FIGURE_PATH if _root == PAPER_ROOT else 0
+        priority: figure_path_priority(_root)
         conda:
             ENV
         params:

@@ -61,6 +61,35 @@ def write_csv(frame, path) -> None:
     _replace_atomically(path, lambda tmp: frame.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
 
 
+def write_csv_read_back(frame, path, **read_csv):
+    """:func:`write_csv`, then the table as a reader of the file gets it (rounded as written): what a
+    job that writes several tables computes the next from, so each is what a job of its own would
+    compute from the file. ``read_csv``: keyword arguments of :func:`pandas.read_csv`."""
+    import pandas as pd
+
+    write_csv(frame, path)
+    return pd.read_csv(path, **read_csv)
+
+
+def write_boundaries(log, crossings, boundaries, crossings_path, boundaries_path, what="") -> None:
+    """Write a boundaries table and its crossings, warning of cases whose crossings disagree with
+    the unstable-count sweep (:func:`aeroservo.stability.boundaries_table`)."""
+    bad = boundaries[~boundaries["consistent"]]
+    if len(bad):
+        log.warning("%s%d cases whose crossings disagree with the unstable-count sweep:\n%s", what, len(bad), bad)
+    log.info("%s%d models, %d crossings", what, len(boundaries), len(crossings))
+    write_csv(crossings, crossings_path)
+    write_csv(boundaries, boundaries_path)
+
+
+def write_poles_zeros(log, frame, path) -> None:
+    """Write a pole-zero table, warning of zeros that failed verification (kept, flagged)."""
+    unverified = frame[~frame["verified"]]
+    if len(unverified):
+        log.warning("%d zeros failed verification (kept, flagged):\n%s", len(unverified), unverified)
+    write_csv(frame, path)
+
+
 def copy_file(source, path) -> None:
     """Copy a file byte for byte, all at once (no partial file is ever left at ``path``)."""
     _replace_atomically(path, lambda tmp: shutil.copyfile(source, tmp))

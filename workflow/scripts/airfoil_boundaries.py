@@ -17,12 +17,7 @@ p = snakemake.params  # noqa: F821
 out = snakemake.output  # noqa: F821
 
 crossings, summary = open_loop_tables(p.open_grid, p.airfoil, p.assumptions, sweep_points=p.sweep_points)
-bad = summary[~summary["consistent"]]
-if len(bad):
-    log.warning("%d cases whose crossings disagree with the unstable-count sweep:\n%s", len(bad), bad)
-log.info("open loop: %d models, %d crossings", len(summary), len(crossings))
-adapter.write_csv(crossings, out.open_crossings)
-adapter.write_csv(summary, out.open_boundaries)
+adapter.write_boundaries(log, crossings, summary, out.open_crossings, out.open_boundaries, what="open loop: ")
 
 jones = pd.read_csv(out.open_boundaries)
 table = exact_flutter_table(airfoil_from_config(p.airfoil, p.assumptions), jones, p.open_grid["U_max"])
@@ -30,13 +25,14 @@ log.info("exact flutter: %d a_e values; status counts %s; max |difference| %.6g"
          table["status"].value_counts().to_dict(), table["difference [-]"].abs().max())
 adapter.write_csv(table, out.exact_flutter)
 
+# `closed` holds (crossings, boundaries) per design speed, in the order of U_des
 if len(out.closed) != 2 * len(p.U_des):
     raise ValueError(f"{len(p.U_des)} design speeds for {len(out.closed)} closed-loop files")
-for i, U_des in enumerate(p.U_des):
+for U_des, crossings_path, boundaries_path in zip(p.U_des, out.closed[0::2], out.closed[1::2]):
     crossings, summary = closed_loop_tables(p.closed_grid, p.airfoil, p.assumptions, p.control, U_des,
                                             sweep_points=p.sweep_points)
     bad = summary[summary["lqr_status"] != "ok"]
     log.info("closed loop, U_des = %g: %d designs, %d crossings; statuses other than ok:\n%s", U_des, len(summary),
              len(crossings), bad[["a_e [-]", "lqr_status"]].to_string())
-    adapter.write_csv(crossings, out.closed[2 * i])
-    adapter.write_csv(summary, out.closed[2 * i + 1])
+    adapter.write_csv(crossings, crossings_path)
+    adapter.write_csv(summary, boundaries_path)

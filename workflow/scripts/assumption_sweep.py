@@ -11,7 +11,7 @@ out = snakemake.output  # noqa: F821
 frames = [pd.read_csv(path, dtype={"assumption_value": str}, keep_default_na=False, na_values=[""])
           for path in snakemake.input.variants]  # noqa: F821
 results = [(f["assumption"].iloc[0], f["assumption_value"].iloc[0], f[["metric", "value"]]) for f in frames]
-adapter.write_csv(sweep_table(results), out.table)
-table = pd.read_csv(out.table, dtype={"value": str}, keep_default_na=False, na_values=[""])
+table = adapter.write_csv_read_back(sweep_table(results), out.table, dtype={"value": str}, keep_default_na=False,
+                                    na_values=[""])
 fig = assumption_sweep_plot(table, title="What the paper did not state: how each assumption moves the key results")
 adapter.save_figure(fig, out.png, out.pdf)

@@ -9,7 +9,4 @@ p = snakemake.params  # noqa: F821
 history = pd.read_csv(snakemake.input.history) if "history" in snakemake.input.keys() else None  # noqa: F821
 frame = pole_zero_table(p.grid, p.airfoil, p.assumptions, aircraft=p.get("aircraft"), run=p.get("run"),
                         history=history)
-unverified = frame[~frame["verified"]]
-if len(unverified):
-    log.warning("%d zeros failed verification (kept, flagged):\n%s", len(unverified), unverified)
-adapter.write_csv(frame, snakemake.output[0])  # noqa: F821
+adapter.write_poles_zeros(log, frame, snakemake.output[0])  # noqa: F821

@@ -5,8 +5,6 @@ what is plotted from its designs: the closed-loop root loci of the initial and f
 Those tables are computed from the history as written (read back from its file), so they are the
 numbers a job of their own would compute from it.
 """
-import pandas as pd
-
 import adapter
 from aeroservo.evaluation import tailoring_history
 from aeroservo.products import pole_zero_table, root_locus_table
@@ -18,8 +16,7 @@ aircraft = p.get("aircraft")
 history = tailoring_history(p.run, p.airfoil, p.assumptions, p.control, aircraft=aircraft)
 log.info("stopped after %d cycles: %s; final design %s", len(history) - 1, history["stop_reason"].iloc[-1],
          history.iloc[-1][list(p.run["design0"])].to_dict())
-adapter.write_csv(history, out.history)
-history = pd.read_csv(out.history)
+history = adapter.write_csv_read_back(history, out.history)
 
 loci, laws = root_locus_table(p.run, p.U, p.airfoil, p.assumptions, p.control, history, aircraft=aircraft)
 for label, law in laws.items():
@@ -30,7 +27,4 @@ adapter.write_csv(loci, out.root_locus)
 
 if "poles_zeros" in out.keys():
     poles_zeros = pole_zero_table(p.grid, p.airfoil, p.assumptions, aircraft=aircraft, run=p.run, history=history)
-    unverified = poles_zeros[~poles_zeros["verified"]]
-    if len(unverified):
-        log.warning("%d zeros failed verification (kept, flagged):\n%s", len(unverified), unverified)
-    adapter.write_csv(poles_zeros, out.poles_zeros)
+    adapter.write_poles_zeros(log, poles_zeros, out.poles_zeros)
