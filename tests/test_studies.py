@@ -9,7 +9,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo.sweeps import sweep_table
+from aeroservo import Aircraft, Airfoil
+from aeroservo.sweeps import key_results, sweep_table
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -116,3 +117,19 @@ def test_sweep_table_reports_change_and_appearing_results():
     assert x.loc["flutter", "change"] == pytest.approx(0.5) and x.loc["ridge", "appears"] == 1
     y = table[table["assumption"] == "y"].set_index("metric")
     assert np.isnan(y.loc["flutter", "change"]) and y.loc["flutter", "appears"] == -1
+
+
+def test_key_results_reuse_a_part_only_for_the_same_inputs():
+    """An assumptions sweep's shared ``reuse`` gives each variant the rows a fresh call computes, and
+    computes again only the parts whose inputs the variant changes (here the aircraft's)."""
+    airfoil = Airfoil()
+    settings = dict(X0={"alpha_e": 0.1745, "alpha_e_dot": -0.07635}, a_e=[-0.4, -0.2, 0.0], U_max=15.0)
+    baseline, heavier = Aircraft(airfoil), Aircraft(airfoil, body_mass_ratio=2.0)
+    reuse = {}
+    first = key_results(airfoil, baseline, reuse=reuse, **settings)
+    parts = len(reuse)
+    second = key_results(airfoil, heavier, reuse=reuse, **settings)
+    pd.testing.assert_frame_equal(first, key_results(airfoil, baseline, **settings))
+    pd.testing.assert_frame_equal(second, key_results(airfoil, heavier, **settings))
+    assert not first["value"].equals(second["value"])  # the variant moves a result: a false reuse would show
+    assert len(reuse) == parts + 2  # the aircraft's open loop and cost ridge; the airfoil's three parts reused

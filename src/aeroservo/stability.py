@@ -156,15 +156,19 @@ def _floor(U_max):
     return U_FLOOR * min(U_max, FLOOR_SCALE)
 
 
-def _matrix_scale(A0, A1, A2, U):
-    """Bound ``max(||A0|| + U ||A1|| + U**2 ||A2||, 1)`` on ``||A(U)||_2`` [1/s], U scalar or array.
+def _matrix_scale(A0, A1, A2):
+    """The bound ``U -> max(||A0|| + U ||A1|| + U**2 ||A2||, 1)`` on ``||A(U)||_2`` [1/s], U scalar or array.
 
     The scale of the eigenvalues' rounding error; it grows like U**2, so tolerances taken at
-    U_max would hide every mode whose real part is small at lower speeds.
+    U_max would hide every mode whose real part is small at lower speeds. The three norms are
+    taken once, here.
     """
     n0, n1, n2 = (np.linalg.norm(M, 2) for M in (A0, A1, A2))
-    U = np.asarray(U, dtype=float)
-    return np.maximum(n0 + U * n1 + U * U * n2, 1.0)
+
+    def scale(U):
+        U = np.asarray(U, dtype=float)
+        return np.maximum(n0 + U * n1 + U * U * n2, 1.0)
+    return scale
 
 
 def _tracked_real_part(coeffs_A, target):
@@ -189,10 +193,11 @@ def _polish(A_of_U, U_c, lam_c, U_max):
     return None  # the real part touches zero without changing sign: not a crossing
 
 
-def _count_unstable(A0, A1, A2, U):
-    """Eigenvalues of ``A(U)`` with ``Re > 1e-12 ||A(U)||`` (accurate to ~1e-15 ||A||), per speed."""
+def _count_unstable(A0, A1, A2, U, scale):
+    """Eigenvalues of ``A(U)`` with ``Re > 1e-12 ||A(U)||`` (accurate to ~1e-15 ||A||), per speed;
+    ``scale`` is :func:`_matrix_scale` of the three matrices."""
     ev = np.linalg.eigvals(A0 + U[:, None, None] * A1 + (U**2)[:, None, None] * A2)
-    tol = 1e-12 * _matrix_scale(A0, A1, A2, U)
+    tol = 1e-12 * scale(U)
     return (ev.real > tol[:, None]).sum(axis=-1)
 
 
@@ -249,9 +254,10 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     for U in _quadratic_real_roots(bialternate_sum(A0), bialternate_sum(A1), bialternate_sum(A2), U_max):
         candidates.append((U, "flutter"))
 
+    scale = _matrix_scale(A0, A1, A2)
     crossings: list[Crossing] = []
     for U_c, kind in candidates:
-        norm = _matrix_scale(A0, A1, A2, U_c)
+        norm = scale(U_c)
         ev = np.linalg.eigvals(A_of_U(U_c))
         if kind == "divergence":
             near = ev[np.abs(ev.imag) <= 1e-8 * norm]
@@ -275,10 +281,11 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
 
     # Independent cross-check: unstable counts on a sweep must follow from the crossings.
     U_sweep = _cross_check_speeds(U_max, sweep_points)
-    counts = _count_unstable(A0, A1, A2, U_sweep)
+    counts = _count_unstable(A0, A1, A2, U_sweep, scale)
     steps = [(c.U, unstable_step(c.kind, c.direction)) for c in crossings]
     start = int(counts[0]) - sum(n for U_c, n in steps if U_c < U_sweep[0])
-    expected = start + np.array([sum(n for U_c, n in steps if U_c < U) for U in U_sweep])
+    U_steps, n_steps = np.array([U for U, _ in steps]), np.array([n for _, n in steps], dtype=int)
+    expected = start + (n_steps * (U_steps < U_sweep[:, None])).sum(axis=1)
     bad = np.flatnonzero(counts != expected)
     # right next to a crossing the real part is still below the count's tolerance; skip those points
     bad = [i for i in bad if not any(abs(U_sweep[i] - c.U) < 1e-4 * max(1.0, c.U) for c in crossings)]

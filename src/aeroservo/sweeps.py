@@ -1,6 +1,8 @@
 """Studies of what the paper leaves open: how a reconstructed choice moves its key results."""
 from __future__ import annotations
 
+import dataclasses
+import pickle
 from collections.abc import Mapping
 
 import numpy as np
@@ -79,7 +81,7 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
 def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str | float = "omega_h",
                 x0_rates: str = "weighting",
                 airfoil_run=None, aircraft_run=None, a_e=None, U_des: float = 6.0,
-                U_max: float = 15.0, tail_ratio: float = 1.0) -> pd.DataFrame:
+                U_max: float = 15.0, tail_ratio: float = 1.0, reuse: dict | None = None) -> pd.DataFrame:
     """The results an assumption might move, for one set of models and settings.
 
     Parameters
@@ -99,6 +101,11 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
         Design speed of the envelope and the top of the speed range [-].
     tail_ratio : float
         Tail size ``b_t/b`` [-] for the aircraft-with-tail flutter speed (moves with the tail assumptions).
+    reuse : dict, optional
+        The rows of earlier calls' parts, by their exact inputs (filled here). One dict passed to
+        the calls of an assumptions sweep computes once each part an assumption leaves unchanged
+        (a tailoring-only assumption: everything but the tailoring runs; an aircraft-only one:
+        the airfoil's rows); the rows are those a fresh call computes.
 
     Returns
     -------
@@ -106,45 +113,83 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
         ``metric``, ``value`` (float; inf where the instability does not occur below ``U_max``,
         nan where a result does not exist, e.g. no cost ridge in the searched band).
     """
-    from .tailoring import tailor
+    def law(model):
+        weights = entries_for(model, Q) or None if isinstance(Q, Mapping) else Q  # an array: as it is
+        return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting, x0_rates=x0_rates)
 
+    a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
+    parts = [(_airfoil_open_loop_rows, airfoil, U_max),
+             (_aircraft_open_loop_rows, aircraft, U_max, tail_ratio),
+             (_airfoil_cost_peak_rows, airfoil, law(airfoil)),
+             (_aircraft_cost_ridge_rows, aircraft, law(aircraft)),
+             (_airfoil_envelope_rows, airfoil, law(airfoil), a_e, U_des, U_max)]
+    parts += [(_tailoring_rows, label, model, *run)
+              for label, model, run in (("airfoil", airfoil, airfoil_run), ("aircraft", aircraft, aircraft_run))
+              if run is not None]
+    reuse = {} if reuse is None else reuse
+    rows = [row for part, *inputs in parts for row in _reused(reuse, part, inputs)]
+    return pd.DataFrame(rows, columns=["metric", "value"]).astype({"value": float})
+
+
+def _reused(reuse: dict, part, inputs) -> list:
+    """``part(*inputs)``, computed unless ``reuse`` holds it for these exact inputs.
+
+    The key is the part's name and the pickled inputs, models as their field values
+    (``dataclasses.astuple``: a model's cached matrices are not part of it), so equal keys mean
+    bit-equal inputs.
+    """
+    fields = [(type(x).__qualname__, dataclasses.astuple(x)) if dataclasses.is_dataclass(x) else x for x in inputs]
+    key = (part.__name__, pickle.dumps(fields))
+    if key not in reuse:
+        reuse[key] = part(*inputs)
+    return list(reuse[key])
+
+
+def _airfoil_open_loop_rows(airfoil, U_max):
     rows = []
     for x in (-0.4, 0.0):
         sb = stability_boundaries(airfoil.with_(a_e=x), U_max)
         rows += [(f"airfoil open-loop flutter U, a_e = {x:g}", sb.first("flutter")),
                  (f"airfoil open-loop divergence U, a_e = {x:g}", sb.first("divergence"))]
-    rows.append(("aircraft (no tail) first flutter U, a_e = -0.4",
-                 stability_boundaries(aircraft.with_(a_e=-0.4), U_max).first("flutter")))
-    rows.append((f"aircraft (b_t/b = {tail_ratio:g}) first flutter U, a_e = -0.4",
-                 stability_boundaries(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio), U_max).first("flutter")))
-    def law(model):
-        weights = entries_for(model, Q) or None if isinstance(Q, Mapping) else Q  # an array: as it is
-        return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting, x0_rates=x0_rates)
+    return rows
 
+
+def _aircraft_open_loop_rows(aircraft, U_max, tail_ratio):
+    return [("aircraft (no tail) first flutter U, a_e = -0.4",
+             stability_boundaries(aircraft.with_(a_e=-0.4), U_max).first("flutter")),
+            (f"aircraft (b_t/b = {tail_ratio:g}) first flutter U, a_e = -0.4",
+             stability_boundaries(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio), U_max).first("flutter"))]
+
+
+def _airfoil_cost_peak_rows(airfoil, law):
     U_peak = np.linspace(5.0, 7.0, 41)
-    peak = cost_grid(airfoil, [-0.4], U_peak, **law(airfoil))
-    rows.append(("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak)))
+    peak = cost_grid(airfoil, [-0.4], U_peak, **law)
+    return [("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak))]
+
+
+def _aircraft_cost_ridge_rows(aircraft, law):
     U_ridge = np.linspace(6.5, 9.5, 61)
-    ridge = cost_grid(aircraft, [-0.3], U_ridge, **law(aircraft))
-    rows.append(("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge)))
-    a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
+    ridge = cost_grid(aircraft, [-0.3], U_ridge, **law)
+    return [("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge))]
+
+
+def _airfoil_envelope_rows(airfoil, law, a_e, U_des, U_max):
     _, summary = closed_loop_boundaries([airfoil.with_(a_e=float(x)) for x in a_e],
-                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law(airfoil))
+                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law)
     stable = summary["stable_up_to [-]"].to_numpy(dtype=float)
     best = int(np.nanargmax(stable)) if np.isfinite(stable).any() else 0
-    rows += [(f"airfoil closed-loop (U_des = {U_des:g}) highest stable U", stable[best]),
-             (f"airfoil closed-loop (U_des = {U_des:g}) a_e of the highest stable U", a_e[best]),
-             (f"airfoil closed-loop (U_des = {U_des:g}) stable U at a_e = -0.4",
-              float(summary.loc[np.argmin(np.abs(a_e + 0.4)), "stable_up_to [-]"]))]
-    for label, model, run in (("airfoil", airfoil, airfoil_run), ("aircraft", aircraft, aircraft_run)):
-        if run is None:
-            continue
-        result = tailor(model, run[0], run[1])
-        final = result.history.iloc[-1]
-        for name in run[1]["parameters"]:
-            rows.append((f"{label} tailoring final {name}", float(final[name])))
-        rows.append((f"{label} tailoring final stable U", float(final["stable_up_to [-]"])))
-    return pd.DataFrame(rows, columns=["metric", "value"]).astype({"value": float})
+    return [(f"airfoil closed-loop (U_des = {U_des:g}) highest stable U", stable[best]),
+            (f"airfoil closed-loop (U_des = {U_des:g}) a_e of the highest stable U", a_e[best]),
+            (f"airfoil closed-loop (U_des = {U_des:g}) stable U at a_e = -0.4",
+             float(summary.loc[np.argmin(np.abs(a_e + 0.4)), "stable_up_to [-]"]))]
+
+
+def _tailoring_rows(label, model, design0, settings):
+    from .tailoring import tailor
+
+    final = tailor(model, design0, settings).history.iloc[-1]
+    return ([(f"{label} tailoring final {name}", float(final[name])) for name in settings["parameters"]]
+            + [(f"{label} tailoring final stable U", float(final["stable_up_to [-]"]))])
 
 
 def sweep_table(results) -> pd.DataFrame:

@@ -1,16 +1,19 @@
 """Adapter: the key results under a share of the variants of the assumptions, one output file per variant
 (rules ``assumption_variants_<k>of<n>``, which deal the variants out in turn).
 
-The share's variants run in this one process: the models and laws are rebuilt per variant, so a variant's
-numbers are those its own job computed before, and each file is written as soon as it is done.
+The share's variants run in this one process: the models and laws are rebuilt per variant, and a part of
+the key results whose exact inputs an earlier variant of the share had (the airfoil's rows under an
+aircraft-only assumption, say) is taken from it, so a variant's numbers are those its own job would
+compute. Each file is written as soon as it is done.
 """
 import adapter
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, grid_values, tailoring_settings
 from aeroservo.sweeps import key_results
 
 
-def variant_results(c):
-    """The key results (:func:`aeroservo.sweeps.key_results`) of one full configuration ``c``."""
+def variant_results(c, reuse):
+    """The key results (:func:`aeroservo.sweeps.key_results`) of one full configuration ``c``, with
+    the parts an earlier variant of this job computed from the same inputs taken from ``reuse``."""
     models = {"airfoil": airfoil_from_config(c["airfoil"], c["assumptions"]),
               "aircraft": aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
                                                tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0))}
@@ -22,15 +25,16 @@ def variant_results(c):
     return key_results(models["airfoil"], models["aircraft"],
                        **control_settings(c["control"], c["assumptions"], models["aircraft"]),
                        airfoil_run=runs["airfoil"], aircraft_run=runs["aircraft"], a_e=grid_values(study["a_e"]),
-                       U_des=study["U_des"], U_max=study["U_max"])
+                       U_des=study["U_des"], U_max=study["U_max"], reuse=reuse)
 
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 variants = snakemake.params.variants  # noqa: F821
 if len(variants) != len(snakemake.output):  # noqa: F821
     raise ValueError(f"{len(variants)} variants for {len(snakemake.output)} output files")  # noqa: F821
+reuse = {}
 for variant, path in zip(variants, snakemake.output):  # noqa: F821
-    frame = variant_results(variant["config"])
+    frame = variant_results(variant["config"], reuse)
     frame.insert(0, "assumption_value", str(variant["value"]))
     frame.insert(0, "assumption", variant["assumption"])
     log.info("%s = %s -> %s:\n%s", variant["assumption"], variant["value"], path, frame.to_string())
