@@ -48,6 +48,7 @@ rule assumption_sweep:
         "results/logs/assumption_sweep.log",
     benchmark:
         "results/benchmarks/assumption_sweep.tsv"
+    priority: PRIORITY_REPORT
     conda:
         ENV
     script:

@@ -417,10 +417,12 @@ ENV = "../envs/aeroservo.yaml"
 
 # Job priorities (workflow/README.md, "Speed"): the paper's figure job, and the long jobs whose
 # tables it waits for, first; then the small tables it waits for; then the assumption variants (the
-# sweep's chain is shorter); the studies and everything else last.
+# sweep's chain is shorter); then the report and the tables only it reads, so that it runs beside
+# the studies instead of alone at the end; the studies last.
 PRIORITY_FIGURE_PATH = 10
 PRIORITY_FIGURE_INPUTS = 8
 PRIORITY_VARIANTS = 5
+PRIORITY_REPORT = 1
 
 
 def figure_path_priority(root):

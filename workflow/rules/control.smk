@@ -114,6 +114,7 @@ rule lqr_weighting_study:
         "{root}/logs/lqr_weighting_study.log",
     benchmark:
         "{root}/benchmarks/lqr_weighting_study.tsv"
+    priority: PRIORITY_REPORT
     conda:
         ENV
     params:

@@ -30,6 +30,7 @@ rule claims:
         "results/logs/claims.log",
     benchmark:
         "results/benchmarks/claims.tsv"
+    priority: PRIORITY_REPORT
     conda:
         ENV
     params:
@@ -87,6 +88,7 @@ rule report:
         "results/logs/report.log",
     benchmark:
         "results/benchmarks/report.tsv"
+    priority: PRIORITY_REPORT
     conda:
         ENV
     params:

@@ -39,6 +39,7 @@ rule verify_data:
         "results/logs/verify_data.log",
     benchmark:
         "results/benchmarks/verify_data.tsv"
+    priority: PRIORITY_REPORT
     conda:
         ENV
     params:

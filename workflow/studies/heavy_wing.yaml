@@ -20,4 +20,4 @@ overrides:
     airfoil:
       a_e: {start: -0.6, stop: 0.2, num: 41}
       U_des: {start: 1.0, stop: 14.0, num: 53}
-      chunks: 2
+      chunks: 1  # a 41 x 53 grid is 0.2 s of work; a big one splits into `chunks` jobs
