@@ -59,6 +59,31 @@ def quote_script_interpreter():
 
 quote_script_interpreter()
 
+
+def cancel_rescheduling_timers():
+    """Let Snakemake exit as soon as its last job is done.
+
+    After every scheduling round its job-rate limiter (`--max-jobs-per-timespan`, 100/1s by
+    default) wakes the scheduler again through a one-second ``threading.Timer``; the last one
+    outlives the workflow, and the interpreter waits for it at exit: up to 1 s added to every
+    build, verify and test run. Called when the workflow has ended (success or error), when
+    no job is left for a timer to wake.
+    """
+    import threading
+
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
+
+
+onsuccess:
+    cancel_rescheduling_timers()
+
+
+onerror:
+    cancel_rescheduling_timers()
+
+
 from aeroservo.cases import (
     aircraft_from_config,
     airfoil_from_config,
