@@ -42,3 +42,20 @@ def test_each_assumption_variants_job_writes_a_benchmark_named_after_it():
     name = 'f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}'
     assert f"\n        name:\n            {name}\"\n" in text
     assert f"\n        benchmark:\n            {name[:2]}results/benchmarks/{name[2:]}.tsv\"\n" in text
+
+
+def test_schedule_bound_reads_a_known_timeline(tmp_path):
+    """A made-up log: Snakemake (pid 10, 0-10 s) runs a script job (1-5 s, with a child process), a
+    shell job (through shell 12: 2-4 s) and a script job (5-9 s); 2 cores."""
+    import sys
+    sys.path.insert(0, str(Path(__file__).parent / "benchmarks" / "job_cpu"))
+    from schedule_bound import read_log, summary
+
+    lines = [("snakemake", 10.0, 0.0, 10, 9, 1), ("a", 4.0, 1.0, 11, 10, 9), ("kernel", 2.0, 2.0, 13, 11, 10),
+             ("cli.py", 2.0, 2.0, 14, 12, 10), ("b", 4.0, 5.0, 15, 10, 9)]
+    log = tmp_path / "job_cpu.tsv"
+    log.write_text("".join(f"{name}\t{{}}\t0\t0\t0\t0\t{wall}\t{start}\t{pid}\t{parent}\t{grand}\n"
+                           for name, wall, start, pid, parent, grand in lines))
+    s = summary(read_log(log), cores=2)
+    assert (s["jobs"], s["startup"], s["tail"], s["busy"]) == (3, 1.0, 1.0, 10.0)
+    assert s["idle"] == 2 * 8.0 - 10.0 and s["bound"] == 1.0 + 10.0 / 2 + 1.0

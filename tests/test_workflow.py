@@ -137,7 +137,7 @@ print(f"exit {code}, pending timers {len(pending)}")
 
 def test_a_finished_run_leaves_no_timer_for_the_exit_to_wait_for(built_project):
     """Snakemake's job-rate limiter re-wakes its scheduler by a one-second timer after each round; the
-    last one would hold the interpreter's exit (common.smk, ``cancel_rescheduling_timers``)."""
+    last one would hold the interpreter's exit (common.smk, ``exit_promptly``)."""
     run = [sys.executable, "-c", PENDING_TIMERS, "-j1", "--forcerun", "claims", "--allowed-rules", "claims",
            "results/claims.csv", "--quiet"]
     done = subprocess.run(run, cwd=built_project, capture_output=True, text=True)

@@ -60,28 +60,30 @@ def quote_script_interpreter():
 quote_script_interpreter()
 
 
-def cancel_rescheduling_timers():
-    """Let Snakemake exit as soon as its last job is done.
+def exit_promptly():
+    """Let Snakemake exit as soon as the workflow has ended (success or error).
 
     After every scheduling round its job-rate limiter (`--max-jobs-per-timespan`, 100/1s by
     default) wakes the scheduler again through a one-second ``threading.Timer``; the last one
     outlives the workflow, and the interpreter waits for it at exit: up to 1 s added to every
-    build, verify and test run. Called when the workflow has ended (success or error), when
-    no job is left for a timer to wake.
+    build, verify and test run. No job is left for a timer to wake, so they are cancelled. And
+    nothing needs collecting: frozen, the objects skip the interpreter's final garbage collections.
     """
+    import gc
     import threading
 
     for thread in threading.enumerate():
         if isinstance(thread, threading.Timer):
             thread.cancel()
+    gc.freeze()
 
 
 onsuccess:
-    cancel_rescheduling_timers()
+    exit_promptly()
 
 
 onerror:
-    cancel_rescheduling_timers()
+    exit_promptly()
 
 
 from aeroservo.cases import (

@@ -4,6 +4,8 @@ Science does not live here; this module only moves data between files and ``aero
 """
 from __future__ import annotations
 
+import atexit
+import gc
 import hashlib
 import json
 import logging
@@ -27,8 +29,9 @@ def data_path(root, table_id: str) -> str:
 
 
 def start(snakemake) -> logging.Logger:
-    """Send this job's log records (and uncaught errors) to the rule's ``log:`` file, and
-    write the job's provenance sidecar (:func:`write_provenance`)."""
+    """Send this job's log records (and uncaught errors) to the rule's ``log:`` file, write the
+    job's provenance sidecar (:func:`write_provenance`), and spare the job the garbage
+    collections it does not need."""
     log_path = Path(snakemake.log[0])
     log_path.parent.mkdir(parents=True, exist_ok=True)
     logging.basicConfig(filename=log_path, filemode="w", level=logging.INFO,
@@ -40,6 +43,11 @@ def start(snakemake) -> logging.Logger:
         sys.__excepthook__(kind, value, tb)
 
     sys.excepthook = excepthook
+    # The imported modules' objects live as long as the job, and nothing needs collecting at its
+    # exit: frozen, they are skipped by every garbage collection (the figure job: 10.9 -> 10.0 s),
+    # and so is everything at exit (0.1-0.15 s of each job's exit with numpy, pandas and scipy).
+    gc.freeze()
+    atexit.register(gc.freeze)
     logger.info("rule %s: outputs %s", snakemake.rule, list(snakemake.output))
     logger.info("provenance: %s", write_provenance(snakemake))
     return logger
