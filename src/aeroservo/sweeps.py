@@ -47,11 +47,11 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     U_ridge = np.linspace(*ridge_U[:2], int(ridge_U[2]))
     rows = []
     open_div_0 = stability_boundaries(airfoil.with_(a_e=0.0), U_max).first("divergence")
+    models = [airfoil.with_(a_e=float(x)) for x in a_e]
+    open_ = np.array([stability_boundaries(m, U_max).stable_up_to for m in models])
     for w in weightings:
-        models = [airfoil.with_(a_e=float(x)) for x in a_e]
         _, summary = closed_loop_boundaries(models, [{"a_e [-]": float(x)} for x in a_e], U_des, U_max,
                                             X0=entries_for(airfoil, X0), weighting=w)
-        open_ = np.array([stability_boundaries(m, U_max).stable_up_to for m in models])
         gain = summary["stable_up_to [-]"].to_numpy() - open_
         best = int(np.nanargmax(summary["stable_up_to [-]"].to_numpy()))
         i0 = int(np.argmin(np.abs(a_e)))
