@@ -85,5 +85,5 @@ def test_built_rule_graph_names_the_pipelines_dependencies():
     if not path.exists():
         pytest.skip("needs a built pipeline (results/dag/rulegraph.csv): run `.venv/bin/snakemake -j2` first")
     edges = set(pd.read_csv(path).itertuples(index=False, name=None))
-    assert {("airfoil_tailoring", "figures_paper"), ("cost_grid_chunk", "cost_grid"), ("rulegraph", "report"),
+    assert {("airfoil_tailoring", "figures_paper"), ("cost_grid", "figures_paper"), ("rulegraph", "report"),
             ("report", "all")} <= edges
