@@ -65,3 +65,29 @@ def test_bad_assumption_range_is_named(name, entry, needle):
     check_assumption_ranges(CONFIG["assumptions"])  # the shipped ranges hold their values
     with pytest.raises(ValueError, match=needle):
         check_assumption_ranges(_with(name, **entry))
+
+
+def test_the_configured_sweep_points_reach_every_stability_check(monkeypatch):
+    """``stability.sweep_points`` is read as written: the tailoring runs (through their settings),
+    the assumptions sweep's key results and the weighting study cross-check with it, not with the
+    default (a spy on every stability_boundaries call records what it was given)."""
+    from aeroservo import stability, sweeps, tailoring
+    from aeroservo.evaluation import tailoring_history
+
+    seen, real = [], stability.stability_boundaries
+
+    def spy(*args, sweep_points=stability.SWEEP_POINTS, **kwargs):
+        seen.append(sweep_points)
+        return real(*args, sweep_points=sweep_points, **kwargs)
+
+    for module in (stability, sweeps, tailoring):
+        monkeypatch.setattr(module, "stability_boundaries", spy)
+    c, points = CONFIG, 37
+    tailoring_history(c["tailoring"]["airfoil"], c["airfoil"], c["assumptions"], c["control"], max_cycles=0,
+                      stability={"sweep_points": points})
+    airfoil = model_from_config("airfoil", c["airfoil"], None, c["assumptions"])
+    aircraft = model_from_config("aircraft", c["airfoil"], c["aircraft"], c["assumptions"])
+    sweeps.key_results(airfoil, aircraft, X0=c["control"]["X0"], a_e=[-0.4, 0.0], sweep_points=points)
+    sweeps.weighting_study(airfoil, aircraft, ["omega_h"], X0=c["control"]["X0"], a_e=[-0.4, 0.0],
+                           sweep_points=points)
+    assert len(seen) > 10 and set(seen) == {points}

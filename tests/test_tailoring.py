@@ -8,6 +8,7 @@ import pytest
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
 from aeroservo.models import DesignRange, design_ranges
 from aeroservo.sensitivity import check_design
+from aeroservo.stability import SWEEP_POINTS
 from aeroservo.tailoring import (TailoringSettings, classify_speed, parse_settings, solve_design_lp, tailor,
                                  validate_settings)
 
@@ -257,6 +258,7 @@ def test_airfoil_cycle_is_fast():
     ({"objective_rule": "lowest"}, "objective_rule"),
     ({"indeterminate": "hold"}, "indeterminate"),
     ({"Q": {"theta": 2.0}}, "Q"),
+    ({"sweep_points": 5}, "sweep_points"),
     ({"movelimits": {}}, "movelimits"),
 ])
 def test_bad_settings_name_the_key(change, key):
@@ -384,3 +386,4 @@ def test_defaults_filled_in():
     assert st["objective_rule"] == "interval" and st["indeterminate"] == "auto"
     assert st["free"] == {"default": ["a_e", "U_des"], "overrides": []}
     assert st["convergence"]["cycles"] == 2 and st["no_progress"] is None
+    assert st["sweep_points"] == SWEEP_POINTS

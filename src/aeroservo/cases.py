@@ -186,7 +186,8 @@ def control_settings(control: Mapping, assumptions: Mapping, model) -> dict:
             "x0_rates": assumptions.get("initial_rate_units", {}).get("value", "weighting")}
 
 
-def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, model) -> dict:
+def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, model,
+                       stability: Mapping | None = None) -> dict:
     """Settings of :func:`aeroservo.tailoring.tailor` for ``model`` from a ``tailoring.<run>`` config entry.
 
     ``Q`` and ``R`` come from ``control`` as in :func:`control_settings`; a ``Q_theta`` in the
@@ -200,12 +201,16 @@ def tailoring_settings(run: Mapping, control: Mapping, assumptions: Mapping, mod
         The ``control`` and ``assumptions`` config sections.
     model : Airfoil or Aircraft
         The model being tailored.
+    stability : mapping, optional
+        The ``stability`` config section: its ``sweep_points`` cross-check every closed loop of the
+        run (the tailoring's default when None).
     """
     law = control_settings(control, assumptions, model)
+    sweep = {} if stability is None else {"sweep_points": stability["sweep_points"]}
     return {**dict(run["settings"]), "weighting": law["weighting"],
             "time_unit": assumptions["time_unit"]["value"],
             "objective_rule": assumptions["tailoring_objective_rule"]["value"],
-            "Q": law["Q"], "R": law["R"]}
+            "Q": law["Q"], "R": law["R"], **sweep}
 
 
 def final_design(history, parameters) -> dict:

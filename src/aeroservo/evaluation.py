@@ -39,7 +39,8 @@ FINAL_DESIGN_TABLES = ("fig08_poles_zeros", "fig12_poles_zeros")
 
 
 def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
-                      aircraft: Mapping | None = None, *, max_cycles: int | None = None) -> pd.DataFrame:
+                      aircraft: Mapping | None = None, *, max_cycles: int | None = None,
+                      stability: Mapping | None = None) -> pd.DataFrame:
     """One tailoring run's history (Figs. 7, 10, 11), one row per cycle, the stop reason on
     the last row.
 
@@ -51,9 +52,11 @@ def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, cont
         Config sections; ``aircraft`` None for the airfoil's run.
     max_cycles : int, optional
         Overrides ``run["settings"]["max_cycles"]``; 0 evaluates the initial design only.
+    stability : mapping, optional
+        The ``stability`` config section (its ``sweep_points``; the tailoring's default when None).
     """
     model = model_from_config("airfoil" if aircraft is None else "aircraft", airfoil, aircraft, assumptions, tail_ratio=run.get("tail_ratio"))
-    settings = tailoring_settings(run, control, assumptions, model)
+    settings = tailoring_settings(run, control, assumptions, model, stability)
     if max_cycles is not None:
         settings["max_cycles"] = int(max_cycles)
     result = tailor(model, run["design0"], settings)
@@ -136,7 +139,8 @@ def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFr
     cycles = 0 if fidelity == "screen" else None
     for run, name in HISTORY_TABLES.items():
         out[name] = tailoring_history(c["tailoring"][run], control=c["control"], max_cycles=cycles,
-                                      aircraft=c["aircraft"] if run == "aircraft" else None, **sections)
+                                      aircraft=c["aircraft"] if run == "aircraft" else None,
+                                      stability=c["stability"], **sections)
     if fidelity == "full":
         out["fig08_poles_zeros"] = pole_zero_table(c["pole_zero"]["airfoil"], history=out[HISTORY_TABLES["airfoil"]],
                                                    **sections)

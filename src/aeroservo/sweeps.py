@@ -11,13 +11,14 @@ import pandas as pd
 from .cases import entries_for
 from .ridges import ridge_speed
 from .control import closed_loop_boundaries, cost_grid
-from .stability import stability_boundaries
+from .stability import SWEEP_POINTS, stability_boundaries
 
 __all__ = ["weighting_study", "key_results", "sweep_table"]
 
 
 def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.0, U_max: float = 15.0,
-                    ridge_a_e=(-0.6, -0.3, 0.0), ridge_U=(6.5, 9.5, 61)) -> pd.DataFrame:
+                    ridge_a_e=(-0.6, -0.3, 0.0), ridge_U=(6.5, 9.5, 61),
+                    sweep_points: int = SWEEP_POINTS) -> pd.DataFrame:
     """The paper's statements about Figs. 3, 5 and 6 under each LQR weighting convention.
 
     Parameters
@@ -36,6 +37,9 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     ridge_a_e, ridge_U
         Where to look for the aircraft's second cost ridge (Fig. 3): shear-centre positions,
         and the design-speed grid (start, stop, num) searched for a local maximum of J.
+    sweep_points : int
+        Points of the unstable-count sweep that cross-checks every set of crossings (config
+        ``stability.sweep_points``).
 
     Returns
     -------
@@ -46,12 +50,13 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     a_e = np.asarray(a_e, dtype=float)
     U_ridge = np.linspace(*ridge_U[:2], int(ridge_U[2]))
     rows = []
-    open_div_0 = stability_boundaries(airfoil.with_(a_e=0.0), U_max).first("divergence")
+    sweep = {"sweep_points": sweep_points}
+    open_div_0 = stability_boundaries(airfoil.with_(a_e=0.0), U_max, **sweep).first("divergence")
     models = [airfoil.with_(a_e=float(x)) for x in a_e]
-    open_ = np.array([stability_boundaries(m, U_max).stable_up_to for m in models])
+    open_ = np.array([stability_boundaries(m, U_max, **sweep).stable_up_to for m in models])
     for w in weightings:
         _, summary = closed_loop_boundaries(models, [{"a_e [-]": float(x)} for x in a_e], U_des, U_max,
-                                            X0=entries_for(airfoil, X0), weighting=w)
+                                            X0=entries_for(airfoil, X0), weighting=w, **sweep)
         gain = summary["stable_up_to [-]"].to_numpy() - open_
         best = int(np.nanargmax(summary["stable_up_to [-]"].to_numpy()))
         i0 = int(np.argmin(np.abs(a_e)))
@@ -81,7 +86,8 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
 def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str | float = "omega_h",
                 x0_rates: str = "weighting",
                 airfoil_run=None, aircraft_run=None, a_e=None, U_des: float = 6.0,
-                U_max: float = 15.0, tail_ratio: float = 1.0, reuse: dict | None = None) -> pd.DataFrame:
+                U_max: float = 15.0, tail_ratio: float = 1.0, sweep_points: int = SWEEP_POINTS,
+                reuse: dict | None = None) -> pd.DataFrame:
     """The results an assumption might move, for one set of models and settings.
 
     Parameters
@@ -101,6 +107,9 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
         Design speed of the envelope and the top of the speed range [-].
     tail_ratio : float
         Tail size ``b_t/b`` [-] for the aircraft-with-tail flutter speed (moves with the tail assumptions).
+    sweep_points : int
+        Points of the unstable-count sweep that cross-checks every set of crossings (config
+        ``stability.sweep_points``; the tailoring runs take theirs from their settings).
     reuse : dict, optional
         The rows of earlier calls' parts, by their exact inputs (filled here). One dict passed to
         the calls of an assumptions sweep computes once each part an assumption leaves unchanged
@@ -118,11 +127,11 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
         return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting, x0_rates=x0_rates)
 
     a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
-    parts = [(_airfoil_open_loop_rows, airfoil, U_max),
-             (_aircraft_open_loop_rows, aircraft, U_max, tail_ratio),
+    parts = [(_airfoil_open_loop_rows, airfoil, U_max, sweep_points),
+             (_aircraft_open_loop_rows, aircraft, U_max, tail_ratio, sweep_points),
              (_airfoil_cost_peak_rows, airfoil, law(airfoil)),
              (_aircraft_cost_ridge_rows, aircraft, law(aircraft)),
-             (_airfoil_envelope_rows, airfoil, law(airfoil), a_e, U_des, U_max)]
+             (_airfoil_envelope_rows, airfoil, law(airfoil), a_e, U_des, U_max, sweep_points)]
     parts += [(_tailoring_rows, label, model, *run)
               for label, model, run in (("airfoil", airfoil, airfoil_run), ("aircraft", aircraft, aircraft_run))
               if run is not None]
@@ -145,20 +154,21 @@ def _reused(reuse: dict, part, inputs) -> list:
     return list(reuse[key])
 
 
-def _airfoil_open_loop_rows(airfoil, U_max):
+def _airfoil_open_loop_rows(airfoil, U_max, sweep_points):
     rows = []
     for x in (-0.4, 0.0):
-        sb = stability_boundaries(airfoil.with_(a_e=x), U_max)
+        sb = stability_boundaries(airfoil.with_(a_e=x), U_max, sweep_points=sweep_points)
         rows += [(f"airfoil open-loop flutter U, a_e = {x:g}", sb.first("flutter")),
                  (f"airfoil open-loop divergence U, a_e = {x:g}", sb.first("divergence"))]
     return rows
 
 
-def _aircraft_open_loop_rows(aircraft, U_max, tail_ratio):
-    return [("aircraft (no tail) first flutter U, a_e = -0.4",
-             stability_boundaries(aircraft.with_(a_e=-0.4), U_max).first("flutter")),
+def _aircraft_open_loop_rows(aircraft, U_max, tail_ratio, sweep_points):
+    def first_flutter(model):
+        return stability_boundaries(model, U_max, sweep_points=sweep_points).first("flutter")
+    return [("aircraft (no tail) first flutter U, a_e = -0.4", first_flutter(aircraft.with_(a_e=-0.4))),
             (f"aircraft (b_t/b = {tail_ratio:g}) first flutter U, a_e = -0.4",
-             stability_boundaries(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio), U_max).first("flutter"))]
+             first_flutter(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio)))]
 
 
 def _airfoil_cost_peak_rows(airfoil, law):
@@ -173,9 +183,10 @@ def _aircraft_cost_ridge_rows(aircraft, law):
     return [("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge))]
 
 
-def _airfoil_envelope_rows(airfoil, law, a_e, U_des, U_max):
+def _airfoil_envelope_rows(airfoil, law, a_e, U_des, U_max, sweep_points):
     _, summary = closed_loop_boundaries([airfoil.with_(a_e=float(x)) for x in a_e],
-                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law)
+                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law,
+                                        sweep_points=sweep_points)
     stable = summary["stable_up_to [-]"].to_numpy(dtype=float)
     best = int(np.nanargmax(stable)) if np.isfinite(stable).any() else 0
     return [(f"airfoil closed-loop (U_des = {U_des:g}) highest stable U", stable[best]),

@@ -92,7 +92,7 @@ from . import sensitivity as sens
 from .contracts import format_crossings, speed_column
 from .control import WEIGHTINGS, design_weights
 from .models import design_ranges
-from .stability import stability_boundaries
+from .stability import SWEEP_POINTS, stability_boundaries
 
 __all__ = [
     "OBJECTIVE_RULES",
@@ -123,6 +123,7 @@ _OPTIONAL = {
     "indeterminate": "auto",
     "Q": None,
     "R": 1.0,
+    "sweep_points": SWEEP_POINTS,
 }
 
 
@@ -222,6 +223,9 @@ class TailoringSettings:
         Base output weights (:func:`aeroservo.control.output_weights`).
     R : float
         Control weight [-], > 0.
+    sweep_points : int
+        Points of the unstable-count sweep that cross-checks each closed loop's crossings
+        (:func:`aeroservo.stability.stability_boundaries`; config ``stability.sweep_points``).
     """
 
     speeds: list
@@ -240,6 +244,7 @@ class TailoringSettings:
     indeterminate: str
     Q: object
     R: float
+    sweep_points: int
 
     def as_dict(self) -> dict:
         """The settings as a plain dict (the form :func:`validate_settings` returns)."""
@@ -487,7 +492,8 @@ def parse_settings(model, design0: Mapping, settings: Mapping) -> TailoringSetti
         objective_rule=_choice("objective_rule", s["objective_rule"], OBJECTIVE_RULES),
         indeterminate=_choice("indeterminate", s["indeterminate"], INDETERMINATE_POLICIES),
         R=_positive("R", s["R"]),
-        Q=_parse_output_weights(s["Q"], model, design))
+        Q=_parse_output_weights(s["Q"], model, design),
+        sweep_points=_count("sweep_points", s["sweep_points"], 10, " (points of the unstable-count sweep)"))
 
 
 def validate_settings(model, design0: Mapping, settings: Mapping) -> dict:
@@ -659,10 +665,10 @@ def classify_speed(F: float, sigma_max: float, unstable_between: bool = False) -
     return "indeterminate"
 
 
-def _between_flags(model, design, G, speeds):
+def _between_flags(model, design, G, speeds, sweep_points):
     """For each speed, whether an instability onset lies strictly between it and the previous one."""
     struct = {k: design[k] for k in ("a_e", "x_bar") if k in design}
-    sb = stability_boundaries(model.with_(**struct), max(speeds[-1], 1e-6), gain=G)
+    sb = stability_boundaries(model.with_(**struct), max(speeds[-1], 1e-6), gain=G, sweep_points=sweep_points)
     onsets = [c.U for c in sb.crossings if c.direction == "onset"]
     flags = [False] + [any(lo < u < hi for u in onsets) for lo, hi in zip(speeds, speeds[1:])]
     return flags, sb
@@ -719,7 +725,7 @@ def _evaluate(model, design, st: TailoringSettings) -> _Evaluation:
     results = [sens.evaluate_index(law, u, rho=st.rho, time_unit=st.time_unit) for u in st.speeds]
     if not law.ok:
         return _Evaluation(law, results, {u: "lqr_failed" for u in st.speeds}, None)
-    between, sb = _between_flags(model, design, law.G, st.speeds)
+    between, sb = _between_flags(model, design, law.G, st.speeds, st.sweep_points)
     states = {u: classify_speed(r.F, r.sigma_max, fl) for u, r, fl in zip(st.speeds, results, between)}
     return _Evaluation(law, results, states, sb)
 
@@ -916,6 +922,9 @@ def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
             linearised F_sj <= -margin for constrained speeds (default 0).
         ``objective_rule``, ``indeterminate`` (optional)
             see the module docstring (defaults "interval", "auto").
+        ``sweep_points`` (optional)
+            points of the unstable-count sweep that cross-checks each closed loop's crossings
+            (default :data:`aeroservo.stability.SWEEP_POINTS`).
 
     Returns
     -------

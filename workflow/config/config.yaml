@@ -120,7 +120,8 @@ assumptions:
     confidence: medium
 
 # Every set of crossings is cross-checked against the count of unstable eigenvalues on a sweep
-# of this many airspeeds (aeroservo.stability); a search may coarsen it for screening.
+# of this many airspeeds (aeroservo.stability): the tables', the tailoring runs', the assumptions
+# sweep's and the weighting study's; a search may coarsen it for screening.
 stability:
   sweep_points: 400
 

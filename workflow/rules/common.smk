@@ -143,7 +143,11 @@ def check_models(cfg, where):
                     model,
                     entry["design0"],
                     tailoring_settings(
-                        entry, cfg["control"], cfg["assumptions"], model
+                        entry,
+                        cfg["control"],
+                        cfg["assumptions"],
+                        model,
+                        cfg["stability"],
                     ),
                 )
             except ValueError as error:

@@ -123,5 +123,6 @@ rule lqr_weighting_study:
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
+        stability=cfg("stability"),
     script:
         "../scripts/lqr_weighting_study.py"

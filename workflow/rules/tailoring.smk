@@ -23,6 +23,7 @@ rule airfoil_tailoring:
         airfoil=cfg("airfoil"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
+        stability=cfg("stability"),
     script:
         "../scripts/tailoring_run.py"
 
@@ -51,5 +52,6 @@ rule aircraft_tailoring:
         aircraft=cfg("aircraft"),
         assumptions=cfg("assumptions"),
         control=cfg("control"),
+        stability=cfg("stability"),
     script:
         "../scripts/tailoring_run.py"

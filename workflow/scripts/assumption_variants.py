@@ -18,14 +18,15 @@ def variant_results(c, reuse):
               "aircraft": aircraft_from_config(c["airfoil"], c["aircraft"], c["assumptions"],
                                                tail_ratio=c["tailoring"]["aircraft"].get("tail_ratio", 0.0))}
     runs = {run: (c["tailoring"][run]["design0"],
-                  tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"], model))
+                  tailoring_settings(c["tailoring"][run], c["control"], c["assumptions"], model, c["stability"]))
             for run, model in models.items()}
     study = c["weighting_study"]
     # control.Q and X0 are shared: key_results gives each model the entries that name its own states
     return key_results(models["airfoil"], models["aircraft"],
                        **control_settings(c["control"], c["assumptions"], models["aircraft"]),
                        airfoil_run=runs["airfoil"], aircraft_run=runs["aircraft"], a_e=grid_values(study["a_e"]),
-                       U_des=study["U_des"], U_max=study["U_max"], reuse=reuse)
+                       U_des=study["U_des"], U_max=study["U_max"],
+                       sweep_points=c["stability"]["sweep_points"], reuse=reuse)
 
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

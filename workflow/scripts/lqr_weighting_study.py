@@ -10,6 +10,7 @@ table = weighting_study(airfoil_from_config(p.airfoil, p.assumptions),
                         aircraft_from_config(p.airfoil, p.aircraft, p.assumptions, tail_ratio=s["aircraft_tail_ratio"]),
                         s["weightings"], X0=p.control["X0"], a_e=grid_values(s["a_e"]), U_des=s["U_des"],
                         U_max=s["U_max"], ridge_a_e=s["ridge_a_e"],
-                        ridge_U=(s["ridge_U"]["start"], s["ridge_U"]["stop"], s["ridge_U"]["num"]))
+                        ridge_U=(s["ridge_U"]["start"], s["ridge_U"]["stop"], s["ridge_U"]["num"]),
+                        sweep_points=p.stability["sweep_points"])
 log.info("\n%s", table.to_string())
 adapter.write_csv(table, snakemake.output[0])  # noqa: F821

@@ -13,7 +13,7 @@ log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
 out = snakemake.output  # noqa: F821
 aircraft = p.get("aircraft")
-history = tailoring_history(p.run, p.airfoil, p.assumptions, p.control, aircraft=aircraft)
+history = tailoring_history(p.run, p.airfoil, p.assumptions, p.control, aircraft=aircraft, stability=p.stability)
 log.info("stopped after %d cycles: %s; final design %s", len(history) - 1, history["stop_reason"].iloc[-1],
          history.iloc[-1][list(p.run["design0"])].to_dict())
 history = adapter.write_csv_read_back(history, out.history)
