@@ -13,8 +13,9 @@ log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 command = [sys.executable, "-m", "snakemake", "--rulegraph", "--forceall", "--nolock", "--quiet", "all"]
 done = subprocess.run(command, capture_output=True, text=True, timeout=600)
 log.info("%s -> exit %d\n%s", " ".join(command), done.returncode, done.stderr)
-if done.returncode != 0:
-    raise RuntimeError(f"`snakemake --rulegraph` failed (exit {done.returncode}); see {snakemake.log[0]}")  # noqa: F821
+if done.returncode != 0:  # its stderr in the message too: a build's output keeps it when the log is rewritten
+    raise RuntimeError(f"`snakemake --rulegraph` failed (exit {done.returncode}); see {snakemake.log[0]}; "  # noqa: F821
+                       f"its last output:\n{done.stderr[-3000:]}")
 edges = edges_from_dot(done.stdout)
 adapter.write_csv(pd.DataFrame(edges, columns=["upstream", "downstream"]), snakemake.output.edges)  # noqa: F821
 # the default target `all` needs every figure: its edges would only add clutter
