@@ -9,8 +9,8 @@ import sys
 from snakemake.utils import min_version
 
 min_version("9.0")
-# Snakemake's objects, and at the end of this file the workflow's rules and config, live as long
-# as the run: frozen, no garbage collection traverses them again (a dry run: 2.1-2.4 s -> 1.7-1.9 s)
+# Snakemake's objects live as long as the run: frozen, no garbage collection traverses them
+# again (a dry run: 2.1-2.4 s -> 1.7-1.9 s)
 gc.freeze()
 sys.path.insert(0, f"{workflow.basedir}/workflow/scripts")
 from config_checks import ConfigError, load_yaml  # noqa: E402
@@ -48,6 +48,3 @@ include: "workflow/rules/assumptions.smk"
 include: "workflow/rules/verify.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/search.smk"
-
-
-gc.freeze()

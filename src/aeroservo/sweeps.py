@@ -127,11 +127,12 @@ def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str
         return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting, x0_rates=x0_rates)
 
     a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
+    airfoil_law = law(airfoil)
     parts = [(_airfoil_open_loop_rows, airfoil, U_max, sweep_points),
              (_aircraft_open_loop_rows, aircraft, U_max, tail_ratio, sweep_points),
-             (_airfoil_cost_peak_rows, airfoil, law(airfoil)),
+             (_airfoil_cost_peak_rows, airfoil, airfoil_law),
              (_aircraft_cost_ridge_rows, aircraft, law(aircraft)),
-             (_airfoil_envelope_rows, airfoil, law(airfoil), a_e, U_des, U_max, sweep_points)]
+             (_airfoil_envelope_rows, airfoil, airfoil_law, a_e, U_des, U_max, sweep_points)]
     parts += [(_tailoring_rows, label, model, *run)
               for label, model, run in (("airfoil", airfoil, airfoil_run), ("aircraft", aircraft, aircraft_run))
               if run is not None]
