@@ -21,10 +21,19 @@ def _cost_frame(failed=()):
     return frame
 
 
+def _legends(fig):
+    """Every legend of the figure: the axes' own and the figure's (beneath the panels)."""
+    return [*(ax.get_legend() for ax in fig.axes if ax.get_legend() is not None), *fig.legends]
+
+
+def _legend_labels(fig):
+    return [t.get_text() for legend in _legends(fig) for t in legend.get_texts()]
+
+
 def test_cost_contours_mark_failed_points():
     fig = plots.cost_contour_plot(_cost_frame(failed=[4]))
     assert isinstance(fig, Figure)
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    labels = _legend_labels(fig)
     assert any("no usable law (1 points)" in s for s in labels)
 
 
@@ -54,8 +63,7 @@ def test_pole_zero_plot_draws_unverified_zeros_hollow():
                          "real [1/s]": [-1.0, -2.0, -3.0], "imag [1/s]": [50.0, 40.0, 30.0],
                          "verified": [True, True, False]})
     fig = plots.pole_zero_plot(data, time_scale=50.0)
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
-    assert "unverified h" in labels
+    assert r"unverified zeros $N_{\tilde h}$" in _legend_labels(fig)
 
 
 def test_envelope_plot_draws_the_exact_flutter_speed_and_its_difference():
@@ -66,8 +74,7 @@ def test_envelope_plot_draws_the_exact_flutter_speed_and_its_difference():
     assert len(plain.axes) == 1
     fig = plots.envelope_plot([("open loop", summary, None, "-")], exact=exact)
     assert len(fig.axes) == 2
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
-    assert any("exact Theodorsen" in s for s in labels)
+    assert any("exact Theodorsen" in s for s in _legend_labels(fig))
     np.testing.assert_array_equal(fig.axes[1].lines[0].get_ydata(), [-0.06, -0.1])
 
 
@@ -126,8 +133,9 @@ def _figures():
     }
 
 
-def _visible_texts(fig):
-    fig.draw_without_rendering()  # tick labels are written at draw time
+def _visible_texts(fig, draw=True):
+    if draw:
+        fig.draw_without_rendering()  # tick labels are written at draw time
     texts = [t for t in fig.findobj(matplotlib.text.Text) if t.get_visible() and t.get_text().strip()]
     for ax in fig.axes:
         if ax.get_legend() is not None:
@@ -184,14 +192,15 @@ def _has_crossing_markers(ax, filled):
 
 def _legend_entries_without_artist(fig):
     missing = []
-    for ax in fig.axes:
-        if ax.get_legend() is None:
+    owners = [([ax], ax.get_legend()) for ax in fig.axes] + [(fig.axes, legend) for legend in fig.legends]
+    for axes, legend in owners:
+        if legend is None:
             continue
-        drawn = {a.get_label() for a in [*ax.lines, *ax.collections] if _shows_data(a)}
-        for label in (t.get_text() for t in ax.get_legend().get_texts()):
-            ok = (_has_crossing_markers(ax, filled=True) if label == "further onset"
-                  else _has_crossing_markers(ax, filled=False) if label.startswith("recovery")
-                  else plots.math_text(label) in {plots.math_text(d) for d in drawn})
+        drawn = {plots.math_text(a.get_label()) for ax in axes for a in [*ax.lines, *ax.collections] if _shows_data(a)}
+        for label in (t.get_text() for t in legend.get_texts()):
+            ok = (any(_has_crossing_markers(ax, filled=True) for ax in axes) if label == "further onset"
+                  else any(_has_crossing_markers(ax, filled=False) for ax in axes) if label.startswith("recovery")
+                  else plots.math_text(label) in drawn)
             if not ok:
                 missing.append(label)
     return missing
@@ -205,8 +214,7 @@ def test_every_legend_entry_has_its_artist(name):
 def test_crossing_marker_entries_only_with_their_markers():
     summary = pd.DataFrame({"a_e [-]": [-0.4, -0.2], "U_divergence [-]": [9.0, 8.0], "U_flutter [-]": [6.0, 7.0]})
     crossings = pd.DataFrame({"a_e [-]": [-0.4], "U [-]": [9.5], "kind": ["flutter"], "direction": ["recovery"]})
-    labels = [t.get_text() for t in plots.envelope_plot([("open", summary, crossings, "-")]).axes[0]
-              .get_legend().get_texts()]
+    labels = _legend_labels(plots.envelope_plot([("open", summary, crossings, "-")]))
     assert "recovery (mode restabilises)" in labels and "further onset" not in labels
 
 
@@ -234,16 +242,20 @@ def test_colour_bars_tick_at_round_values(name):
         assert len(visible) >= 2 and _is_round(visible), f"{name}: {visible}"
 
 
-def _points_under_legends(fig):
+def _within(xy, box):
+    """Which display points ``xy`` (n x 2) lie inside ``box`` (a display Bbox)."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    return (xy[:, 0] >= box.x0) & (xy[:, 0] <= box.x1) & (xy[:, 1] >= box.y0) & (xy[:, 1] <= box.y1)
+
+
+def _points_under_legends(fig, draw=True):
     """Drawn data points (line vertices, scatter markers) inside a legend's box, per axes."""
-    fig.draw_without_rendering()
+    if draw:
+        fig.draw_without_rendering()
     covered = []
-    for ax in fig.axes:
-        legend = ax.get_legend()
-        if legend is None:
-            continue
+    for legend in _legends(fig):
         box = legend.get_window_extent()
-        for artist in [*ax.lines, *ax.collections]:
+        for ax, artist in ((ax, a) for ax in fig.axes for a in [*ax.lines, *ax.collections]):
             if isinstance(artist, matplotlib.lines.Line2D):
                 xy = np.column_stack([artist.get_xdata(), artist.get_ydata()]).astype(float)
                 xy = artist.get_transform().transform(xy[np.isfinite(xy).all(axis=1)])
@@ -251,9 +263,10 @@ def _points_under_legends(fig):
                 xy = artist.get_offset_transform().transform(np.asarray(artist.get_offsets(), dtype=float))
             else:
                 continue
-            inside = [box.contains(x, y) for x, y in xy]
-            if any(inside):
-                covered.append((ax.get_title(), artist.get_label(), sum(inside)))
+            # a point shows only inside its axes (one clipped beyond the limits cannot be covered)
+            inside = _within(xy, box) & _within(xy, ax.bbox)
+            if inside.any():
+                covered.append((ax.get_title(), artist.get_label(), int(inside.sum())))
     return covered
 
 
@@ -282,3 +295,4 @@ def test_a_crowded_boundary_panel_keeps_its_legend_off_the_data():
                               "direction": "recovery"})
     fig = plots.boundaries_plot(summary, crossings, group="tail_ratio [-]", U_max=15.0)
     assert _points_under_legends(fig) == []
+

@@ -11,12 +11,14 @@ import re
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.patheffects import withStroke
 from matplotlib.ticker import MaxNLocator
 
 from .contracts import speed_columns
 from .lqr_status import is_usable_lqr_status
+from .style import figure_size, legend_below, styled
 
-__all__ = ["SYMBOLS", "math_text", "boundaries_plot", "envelope_plot", "cost_contour_plot", "pole_zero_plot",
+__all__ = ["SYMBOLS", "math_text", "in_notation", "boundaries_plot", "envelope_plot", "cost_contour_plot", "pole_zero_plot",
            "root_locus_plot",
            "tailoring_history_plot", "sensitivity_history_plot", "assumption_sweep_plot", "answer_envelope_plot",
            "answer_history_plot", "answer_root_locus_plot"]
@@ -51,8 +53,23 @@ def math_text(text: str) -> str:
     return "$".join(parts)
 
 
-def _in_notation(plot):
-    """Decorate a plot function: every text of its figure (titles, labels, legends) in :func:`math_text`."""
+def in_notation(plot):
+    """Decorate a plot function: every text of its figure in :func:`math_text`, in the project's style.
+
+    Titles, labels, legends and annotations are rewritten once the figure is built; tick labels are
+    made at draw time, so a plot function writes its own in :func:`math_text`. The figure is built
+    in :func:`aeroservo.style.styled`, which then fits the titles to their width.
+
+    Parameters
+    ----------
+    plot : callable
+        Returns a :class:`~matplotlib.figure.Figure`.
+
+    Returns
+    -------
+    callable
+        The decorated plot function.
+    """
     @functools.wraps(plot)
     def wrapper(*args, **kwargs):
         fig = plot(*args, **kwargs)
@@ -60,7 +77,7 @@ def _in_notation(plot):
             if text.get_text():
                 text.set_text(math_text(text.get_text()))
         return fig
-    return wrapper
+    return styled(wrapper)
 
 
 #: Tick and level spacings: 1, 2, 2.5 or 5 times a power of ten.
@@ -91,11 +108,8 @@ def _mark_other_crossings(ax, crossings, summary, x, first_column, colour):
                    facecolors=np.where(rest["direction"] == "onset", colour, "none"))
 
 
-def _marker_legend(ax, outside: bool = False):
-    """Legend entries explaining the crossing markers, after the curves' own entries.
-
-    ``outside``: to the right of the axes (:func:`_legend_outside`), for panels the markers fill.
-    """
+def _marker_entries(ax):
+    """The axes' legend entries, then entries explaining its crossing markers: ``(handles, labels)``."""
     from matplotlib.lines import Line2D
     handles, labels = ax.get_legend_handles_labels()
     alphas = [c.get_facecolors()[:, 3] for c in ax.collections if c.get_gid() == "crossings"]
@@ -105,13 +119,10 @@ def _marker_legend(ax, outside: bool = False):
     if any((a == 0).any() for a in alphas):
         handles.append(Line2D([], [], ls="", marker="o", mfc="none", color="grey", ms=4))
         labels.append("recovery (mode restabilises)")
-    if handles and outside:
-        _legend_outside(ax, handles, labels)
-    elif handles:
-        ax.legend(handles, labels, fontsize=7, loc="best")
+    return handles, labels
 
 
-@_in_notation
+@in_notation
 def boundaries_plot(summary: pd.DataFrame, crossings: pd.DataFrame | None = None, *, x: str = "a_e [-]",
                     group: str | None = None, group_label: str | None = None, kinds=("divergence", "flutter"),
                     U_max: float | None = None, title: str | None = None) -> Figure:
@@ -140,7 +151,7 @@ def boundaries_plot(summary: pd.DataFrame, crossings: pd.DataFrame | None = None
     Lines join the first onsets; every other crossing is a marker (onset filled, recovery
     open), so humps and recoveries stay visible.
     """
-    fig = Figure(figsize=(6.6 * len(kinds), 4.2), layout="constrained")  # with a legend beside each panel
+    fig = Figure(figsize=figure_size("page", 3.3), layout="constrained")
     axes = fig.subplots(1, len(kinds), squeeze=False)[0]
     groups = [None] if group is None else sorted(summary[group].unique())
     colours = [f"C{i}" for i in range(len(groups))]
@@ -158,14 +169,14 @@ def boundaries_plot(summary: pd.DataFrame, crossings: pd.DataFrame | None = None
         ax.set_title(_panel_title(letter, kind, len(kinds)))
         if U_max is not None:
             ax.set_ylim(0, U_max)
-        ax.grid(alpha=0.3)
-        _marker_legend(ax, outside=True)  # Fig. 2b's crossings fill the panel
+        ax.grid(True)
+    legend_below(fig, [_marker_entries(ax) for ax in axes], ncols=5)  # Fig. 2b's crossings fill the panel
     if title:
         fig.suptitle(title)
     return fig
 
 
-@_in_notation
+@in_notation
 def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, title: str | None = None,
                   exact: pd.DataFrame | None = None) -> Figure:
     """Flutter and divergence boundaries of several variants (e.g. open and closed loop) on one axis.
@@ -184,7 +195,7 @@ def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, tit
         :func:`aeroservo.flutter.exact_flutter_table`: its exact-Theodorsen flutter speed is
         drawn beside the curves, and its ``difference [-]`` (Jones minus exact) in a panel below.
     """
-    fig = Figure(figsize=(6.4, 4.6 if exact is None else 5.8), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 3.4 if exact is None else 4.2), layout="constrained")
     if exact is None:
         ax = fig.subplots()
     else:
@@ -204,15 +215,15 @@ def envelope_plot(series, *, x: str = "a_e [-]", U_max: float | None = None, tit
     ax.set_ylabel(r"$\bar U = U/(b\,\omega_h)$")
     if U_max is not None:
         ax.set_ylim(0, U_max)
-    ax.grid(alpha=0.3)
+    ax.grid(True)
     if exact is not None:
         ax.plot(exact[x], _finite(exact["U_flutter_exact [-]"]), ls=":", color="k", lw=1.2,
                 label=_drawn("open loop, exact Theodorsen (flap held): flutter", exact["U_flutter_exact [-]"]))
         _difference_panel(ax_diff, exact, x)
-    _marker_legend(ax)
+    _legend_outside(ax, *_marker_entries(ax))
     (ax if exact is None else ax_diff).set_xlabel(r"shear-centre position $a_e$ [semichords]")
     if title:
-        ax.set_title(title)
+        fig.suptitle(title)
     return fig
 
 
@@ -220,11 +231,11 @@ def _difference_panel(ax, exact: pd.DataFrame, x: str) -> None:
     """Jones-model minus exact-Theodorsen open-loop flutter speed against ``x``."""
     ax.plot(exact[x], exact["difference [-]"], color="k", lw=1.2, marker=".", ms=3)
     ax.axhline(0.0, color="grey", lw=0.6)
-    ax.set_ylabel(r"$\Delta\bar U_F$ (Jones $-$ exact)", fontsize=8)
-    ax.grid(alpha=0.3)
+    ax.set_ylabel(r"$\Delta\bar U_F$ (Jones $-$ exact)")
+    ax.grid(True)
 
 
-@_in_notation
+@in_notation
 def cost_contour_plot(cost: pd.DataFrame, boundaries: pd.DataFrame | None = None, *, levels: int = 24,
                       title: str | None = None) -> Figure:
     """Contours of log10 J over shear-centre position and design airspeed (Figs. 3, 5).
@@ -247,7 +258,7 @@ def cost_contour_plot(cost: pd.DataFrame, boundaries: pd.DataFrame | None = None
     grid = cost.pivot(index="U_des [-]", columns="a_e [-]", values="J [-]")
     a_e, U = grid.columns.to_numpy(), grid.index.to_numpy()
     logJ = np.log10(grid.to_numpy())
-    fig = Figure(figsize=(6.8, 5.2), layout="constrained")
+    fig = Figure(figsize=figure_size("column", 3.6), layout="constrained")
     ax = fig.subplots()
     finite = logJ[np.isfinite(logJ)]
     if finite.size:
@@ -262,21 +273,23 @@ def cost_contour_plot(cost: pd.DataFrame, boundaries: pd.DataFrame | None = None
                    label=f"no usable law ({len(failed)} points)")
     if boundaries is not None:
         for kind, style in (("flutter", "-"), ("divergence", "--")):
+            # white on the dark contours, outlined so that it shows in the legend's white box too
             ax.plot(boundaries["a_e [-]"], _finite(boundaries[_KIND_COLUMN[kind]]), color="white", ls=style,
-                    lw=2.0, label=_drawn(f"open-loop {kind}", boundaries[_KIND_COLUMN[kind]]))
+                    lw=1.6, path_effects=[withStroke(linewidth=2.8, foreground="k")],
+                    label=_drawn(f"open-loop {kind}", boundaries[_KIND_COLUMN[kind]]))
     ax.set_xlim(a_e.min(), a_e.max())
     ax.set_ylim(U.min(), U.max())
     ax.set_xlabel(r"shear-centre position $a_e$ [semichords]")
     ax.set_ylabel(r"design airspeed $\bar U_{des}$")
-    ax.legend(fontsize=8, loc="upper right", framealpha=0.8)
+    legend_below(fig, [ax.get_legend_handles_labels()], ncols=2)
     if title:
-        ax.set_title(title)
+        fig.suptitle(title)
     return fig
 
 
 def _legend_outside(ax, *handles_labels) -> None:
     """The legend to the right of the axes, where it cannot cover a curve (a speed per entry fills a panel)."""
-    ax.legend(*handles_labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    ax.legend(*handles_labels, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
 
 def _cycle_axis(ax) -> None:
@@ -296,14 +309,14 @@ def _complex_plane(ax, scale, xlim, ylim):
     ax.set_ylim(*ylim)
     ax.set_xlabel(r"Re$(s)/\omega_h$" if scale != 1 else "Re(s) [1/s]")
     ax.set_ylabel(r"Im$(s)/\omega_h$" if scale != 1 else "Im(s) [1/s]")
-    ax.grid(alpha=0.3)
+    ax.grid(True)
 
 
 _ZERO_MARKERS = {"theta": "s", "h": "^", "alpha_e": "o", "beta": "D"}
 _ZERO_LABELS = {"theta": r"$N_\theta$", "h": r"$N_{\tilde h}$", "alpha_e": r"$N_{\alpha_e}$", "beta": r"$N_\beta$"}
 
 
-@_in_notation
+@in_notation
 def pole_zero_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale: float = 1.0,
                    xlim=(-2.0, 0.6), ylim=(0.0, 2.2), title: str | None = None) -> Figure:
     """Pole and zero migrations with airspeed in the upper half plane (Figs. 4, 8, 12).
@@ -328,7 +341,7 @@ def pole_zero_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale:
     failed verification are drawn hollow and grey.
     """
     keys = [None] if panels is None else list(dict.fromkeys(data[panels]))  # in data order
-    fig = Figure(figsize=(5.6 * len(keys) + 0.8, 5.0), layout="constrained")
+    fig = Figure(figsize=figure_size("column" if len(keys) == 1 else "page", 3.4), layout="constrained")
     axes = fig.subplots(1, len(keys), squeeze=False)[0]
     U_all = data["U [-]"]
     norm_kw = dict(vmin=U_all.min(), vmax=U_all.max(), cmap="plasma")
@@ -349,12 +362,12 @@ def pole_zero_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale:
             if len(bad):
                 ax.scatter(bad["real [1/s]"] / time_scale, bad["imag [1/s]"] / time_scale, facecolors="none",
                            edgecolors="grey", marker=_ZERO_MARKERS.get(channel, "P"), s=20,
-                           label=f"unverified {channel}")
+                           label=f"unverified zeros {_ZERO_LABELS.get(channel, channel)}")
         _complex_plane(ax, time_scale, xlim, ylim)
         if key is not None:
             name = key if isinstance(key, str) else f"{panels.split(' [')[0]} = {key:g}"
             ax.set_title(_panel_title(letter, name, len(keys)))
-        ax.legend(fontsize=7, loc="upper left")
+    legend_below(fig, [ax.get_legend_handles_labels() for ax in axes], ncols=3)
     if sc is not None:
         fig.colorbar(sc, ax=list(axes), label=r"airspeed $\bar U$")
     if title:
@@ -362,7 +375,7 @@ def pole_zero_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale:
     return fig
 
 
-@_in_notation
+@in_notation
 def root_locus_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale: float = 1.0,
                     xlim=(-2.0, 0.6), ylim=(0.0, 2.2), title: str | None = None) -> Figure:
     """Closed-loop velocity root loci: eigenvalues of ``A(U) + B G`` coloured by airspeed (Figs. 9, 13).
@@ -382,7 +395,7 @@ def root_locus_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale
         Figure title.
     """
     keys = [None] if panels is None else list(dict.fromkeys(data[panels]))
-    fig = Figure(figsize=(5.6 * len(keys) + 0.8, 5.0), layout="constrained")
+    fig = Figure(figsize=figure_size("column" if len(keys) == 1 else "page", 3.0), layout="constrained")
     axes = fig.subplots(1, len(keys), squeeze=False)[0]
     sc = None
     for ax, key, letter in zip(axes, keys, "abcdefgh"):
@@ -399,7 +412,7 @@ def root_locus_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale
     return fig
 
 
-@_in_notation
+@in_notation
 def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | None = None) -> Figure:
     """Design-cycle history (Figs. 7, 10): (a) parameters, (b) stability indices per cycle.
 
@@ -413,13 +426,13 @@ def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | No
     title : str, optional
         Figure title.
     """
-    fig = Figure(figsize=(11.5, 4.8), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 4.0), layout="constrained")
     left, right = fig.subfigures(1, 2, width_ratios=[1, 1.15])
     axes = left.subplots(len(parameters), 1, sharex=True, squeeze=False)[:, 0]
     for ax, name in zip(axes, parameters):
         ax.plot(history["cycle"], history[name], "o-", ms=3.5, lw=1.3)
         ax.set_ylabel(math_text(name))
-        ax.grid(alpha=0.3)
+        ax.grid(True)
     axes[0].set_title("(a) design parameters")
     _cycle_axis(axes[-1])  # the parameter axes share it
     ax = right.subplots()
@@ -434,14 +447,14 @@ def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | No
     _cycle_axis(ax)
     ax.set_ylabel(r"stability index $F_s$ (symlog)")
     ax.set_title("(b) stability indices (circled: objective speed)")
-    ax.grid(alpha=0.3)
+    ax.grid(True)
     _legend_outside(ax)
     if title:
         fig.suptitle(title)
     return fig
 
 
-@_in_notation
+@in_notation
 def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: str | None = None) -> Figure:
     """Optimal sensitivities ``dF_s(U)/d<parameter>`` against design cycle (Fig. 11).
 
@@ -454,7 +467,7 @@ def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: st
     title : str, optional
         Figure title.
     """
-    fig = Figure(figsize=(6.4, 4.4), layout="constrained")
+    fig = Figure(figsize=figure_size("column", 3.2), layout="constrained")
     ax = fig.subplots()
     columns = speed_columns(history.columns, "dF_s", parameter)
     for i, (U, col) in enumerate(columns.items()):
@@ -463,14 +476,14 @@ def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: st
     ax.axhline(0.0, color="k", lw=0.8)
     _cycle_axis(ax)
     ax.set_ylabel(f"sensitivity per unit {parameter}")
-    ax.grid(alpha=0.3)
-    _legend_outside(ax)
+    ax.grid(True)
+    legend_below(fig, [ax.get_legend_handles_labels()], ncols=4)
     if title:
-        ax.set_title(title)
+        fig.suptitle(title)
     return fig
 
 
-@_in_notation
+@in_notation
 def assumption_sweep_plot(table: pd.DataFrame, *, title: str | None = None) -> Figure:
     """How far each assumption's alternatives move each key result (issue: assumptions sweep).
 
@@ -521,7 +534,7 @@ def assumption_sweep_plot(table: pd.DataFrame, *, title: str | None = None) -> F
 _COMPARED_COLOURS = ("tab:blue", "tab:orange")
 
 
-@_in_notation
+@in_notation
 def answer_envelope_plot(boundaries: pd.DataFrame, labels, *, x: str = "a_e [-]", U_max: float | None = None,
                          title: str | None = None) -> Figure:
     """Fig. 6 of each compared candidate side by side: open- and closed-loop boundaries against ``x``.
@@ -541,7 +554,7 @@ def answer_envelope_plot(boundaries: pd.DataFrame, labels, *, x: str = "a_e [-]"
     title : str, optional
         Figure title.
     """
-    fig = Figure(figsize=(5.0 * len(labels) + 0.6, 4.6), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 3.3), layout="constrained")
     axes = fig.subplots(1, len(labels), squeeze=False, sharey=True)[0]
     for ax, (cid, label), letter in zip(axes, labels.items(), "abcdefgh"):
         mine = boundaries[boundaries["candidate"] == cid]
@@ -555,19 +568,19 @@ def answer_envelope_plot(boundaries: pd.DataFrame, labels, *, x: str = "a_e [-]"
                 if len(failed):
                     ax.scatter(failed[x], np.zeros(len(failed)), marker="x", color="k", clip_on=False, zorder=4,
                                label=f"no usable law ({len(failed)})")
-        ax.set_title(_panel_title(letter, label, len(labels)), fontsize=10)
+        ax.set_title(_panel_title(letter, label, len(labels)))
         ax.set_xlabel(r"shear-centre position $a_e$ [semichords]")
         if U_max is not None:
             ax.set_ylim(0, U_max)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="best")
+        ax.grid(True)
+    legend_below(fig, [ax.get_legend_handles_labels() for ax in axes], ncols=3)
     axes[0].set_ylabel(r"$\bar U = U/(b\,\omega_h)$")
     if title:
         fig.suptitle(title)
     return fig
 
 
-@_in_notation
+@in_notation
 def answer_history_plot(histories: pd.DataFrame, parameters, labels, *, title: str | None = None) -> Figure:
     """Tailoring histories (Figs. 7, 10): the compared candidates in colour over the other supported ones in grey.
 
@@ -591,7 +604,7 @@ def answer_history_plot(histories: pd.DataFrame, parameters, labels, *, title: s
     columns = [*parameters, "objective_U [-]", "stable_up_to [-]"]
     ncols = 3 if len(columns) > 4 else 2
     nrows = -(-len(columns) // ncols)
-    fig = Figure(figsize=(4.2 * ncols, 2.9 * nrows + 0.6), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 1.9 * nrows + 0.8), layout="constrained")
     axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
     others = [cid for cid in dict.fromkeys(histories["candidate"]) if cid not in labels]
     ylabels = {"objective_U [-]": r"objective speed $\bar U$", "stable_up_to [-]": r"stable up to $\bar U$"}
@@ -604,20 +617,20 @@ def answer_history_plot(histories: pd.DataFrame, parameters, labels, *, title: s
             part = histories[histories["candidate"] == cid]
             ax.plot(part["cycle"], _finite(part[name]), "o-", ms=3, lw=1.5, color=colour, zorder=3, label=label)
         ax.set_ylabel(ylabels.get(name, math_text(name)))
-        ax.set_title(f"({letter})", loc="left", fontsize=9)
+        ax.set_title(f"({letter})", loc="left")
         ax.xaxis.set_major_locator(MaxNLocator(integer=True))
-        ax.grid(alpha=0.3)
+        ax.grid(True)
     for ax in axes[len(columns):]:
         ax.set_visible(False)
     for ax in axes[len(columns) - ncols:len(columns)]:
         _cycle_axis(ax)
-    axes[0].legend(fontsize=7, loc="best")
+    legend_below(fig, [axes[0].get_legend_handles_labels()], ncols=3)
     if title:
         fig.suptitle(title)
     return fig
 
 
-@_in_notation
+@in_notation
 def answer_root_locus_plot(loci: pd.DataFrame, labels, *, time_scale: float = 1.0, xlim=(-2.0, 0.6),
                            ylim=(0.0, 2.2), title: str | None = None) -> Figure:
     """Closed-loop velocity root loci (Fig. 13): one row per compared candidate, initial and final design.
@@ -636,7 +649,7 @@ def answer_root_locus_plot(loci: pd.DataFrame, labels, *, time_scale: float = 1.
     title : str, optional
         Figure title.
     """
-    fig = Figure(figsize=(11.8, 4.6 * len(labels)), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 2.9 * len(labels) + 0.4), layout="constrained")
     axes = fig.subplots(len(labels), 2, squeeze=False)
     norm = dict(cmap="plasma", vmin=loci["U [-]"].min(), vmax=loci["U [-]"].max())
     sc = None
@@ -647,9 +660,9 @@ def answer_root_locus_plot(loci: pd.DataFrame, labels, *, time_scale: float = 1.
             if len(part):
                 sc = ax.scatter(part["real [1/s]"] / time_scale, part["imag [1/s]"] / time_scale, c=part["U [-]"],
                                 s=6, **norm)
-                ax.set_title(f"{label}\n{part['design'].iloc[0]}", fontsize=9)
+                ax.set_title(f"{label}\n{part['design'].iloc[0]}")
             else:
-                ax.set_title(f"{label}\n{which} design: no usable law", fontsize=9)
+                ax.set_title(f"{label}\n{which} design: no usable law")
             _complex_plane(ax, time_scale, xlim, ylim)
     if sc is not None:
         fig.colorbar(sc, ax=list(axes.ravel()), label=r"airspeed $\bar U$")

@@ -10,6 +10,8 @@ import re
 
 from matplotlib.figure import Figure
 
+from .style import styled
+
 __all__ = ["edges_from_dot", "layered_layout", "rule_graph_plot"]
 
 _NODE = re.compile(r"^\s*(\d+)\s*\[\s*label\s*=\s*\"([^\"]+)\"", re.M)
@@ -74,6 +76,7 @@ def layered_layout(edges) -> dict[str, tuple[int, float]]:
     return position
 
 
+@styled
 def rule_graph_plot(edges, *, title: str | None = None) -> Figure:
     """The rule graph: one box per rule, layers left to right, an arrow per dependency.
 
@@ -89,7 +92,7 @@ def rule_graph_plot(edges, *, title: str | None = None) -> Figure:
     n_rows = 1 + max(r for _, r in position.values())
     fig = Figure(figsize=(2.3 * n_layers + 0.5, 0.42 * n_rows + 1.0))
     ax = fig.add_axes((0.01, 0.01, 0.98, 0.92 if title else 0.98))
-    boxes = {n: ax.text(2.3 * d, -r, n, ha="center", va="center", fontsize=7, family="sans-serif",
+    boxes = {n: ax.text(2.3 * d, -r, n, ha="center", va="center", fontsize="small",
                         bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": "tab:blue", "lw": 0.8})
              for n, (d, r) in position.items()}
     for a, b in edges:  # from the right edge of the upstream box to the left edge of the downstream one
@@ -99,5 +102,5 @@ def rule_graph_plot(edges, *, title: str | None = None) -> Figure:
     ax.set_ylim(-(n_rows - 1) - 0.6, 0.6)
     ax.axis("off")
     if title:
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(title)
     return fig

@@ -21,6 +21,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle, Wedge
 
 from .models import Aircraft
+from .style import figure_size, styled
 
 __all__ = ["aircraft_schematic_plot", "schematic_geometry"]
 
@@ -40,7 +41,7 @@ _FLAP_FILL = "#f4dcc4"
 _TAIL_FILL = "#dde9d8"
 _ACCENT = "#b2182b"  # degree-of-freedom arrows
 _DIM = "0.35"
-_FONT = 11
+_FONT = 8  # the style's text size (aeroservo.mplstyle); symbols a little larger
 
 
 def _naca_half_thickness(s, t=_THICKNESS):
@@ -285,6 +286,7 @@ def _draw_tail(ax, xt, bt, yt, has_tail) -> None:
                 style="italic")
 
 
+@styled
 def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     """Draw Fig. 1 (the 4-DOF aeroservoelastic model) from ``aircraft``'s geometry.
 
@@ -295,7 +297,7 @@ def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
         (shear centre), ``c`` (flap hinge) and centre of gravity. With ``tail_ratio == 0``
         the tail is drawn ghosted (dashed, nominal ratio 0.5) and marked "no tail".
     ax : matplotlib.axes.Axes, optional
-        Axes to draw into; by default a new ``Figure`` (about 10 x 3.5 in) is created
+        Axes to draw into; by default a new page-wide ``Figure`` (7 x 2.45 in) is created
         without pyplot, so no global state is touched.
 
     Returns
@@ -305,7 +307,7 @@ def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     """
     at = _stations(aircraft)
     if ax is None:
-        fig = Figure(figsize=(10.0, 3.5))
+        fig = Figure(figsize=figure_size("page", 2.45))
         ax = fig.add_axes((0.005, 0.01, 0.99, 0.98))
     else:
         fig = ax.figure
@@ -328,7 +330,7 @@ def aircraft_schematic_plot(aircraft: Aircraft, ax=None) -> Figure:
     _dimension(ax, 0.0, xb, _Y_DIM_WING, r"$\bar{x}$", ext_from=(-0.48, yw - 0.03))
     _dimension(ax, 0.0, xt, _Y_DIM_TAIL, r"$\bar{x}_t$", ext_from=(-0.48, yt - 0.02))
     ax.text(0.005, 0.985, "lengths in wing semichords $b$, to scale along the body axis",
-            transform=ax.transAxes, ha="left", va="top", fontsize=_FONT - 3, color="0.4")
+            transform=ax.transAxes, ha="left", va="top", fontsize=_FONT - 1.5, color="0.4")
 
     # ---- frame: limits padded to the axes box so that equal aspect needs no adjustment ----
     _fit_limits(ax, (-1.25, max(xt + bt + 0.45, xb + 1.0 + 0.9)), (_Y_DIM_TAIL - 0.3, yw + 0.9))

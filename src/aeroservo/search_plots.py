@@ -5,11 +5,15 @@ Column names are those of ``results/search/candidates.csv`` and ``summary.csv``
 """
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+
+from .plots import in_notation, math_text
+from .style import figure_size, legend_below
 
 __all__ = ["search_claims_plot", "search_score_by_dimension_plot", "search_never_reproduced_plot"]
 
@@ -21,6 +25,7 @@ def _claim_ids(candidates: pd.DataFrame) -> list[str]:
     return [c[: -len(": verdict")] for c in candidates.columns if c.endswith(": verdict")]
 
 
+@in_notation
 def search_claims_plot(candidates: pd.DataFrame, shown: Sequence[str], cap: float = 2.0) -> Figure:
     """Claims x candidates: each claim's discrepancy [-] (colour) and verdict (letter).
 
@@ -36,20 +41,23 @@ def search_claims_plot(candidates: pd.DataFrame, shown: Sequence[str], cap: floa
     full = candidates[candidates["fidelity"] == "full"].drop_duplicates("candidate").set_index("candidate")
     ids = _claim_ids(candidates)
     disc = np.array([[full.at[c, f"{i}: discrepancy [-]"] for c in shown] for i in ids], dtype=float)
-    fig = Figure(figsize=(1.2 + 0.7 * len(shown), 1.0 + 0.24 * len(ids)), layout="constrained")
+    fig = Figure(figsize=figure_size("column" if len(shown) <= 6 else "page", 1.2 + 0.15 * len(ids)),
+                 layout="constrained")
     ax = fig.add_subplot()
     image = ax.imshow(np.nan_to_num(disc, nan=cap), cmap="RdYlGn_r", vmin=0, vmax=cap, aspect="auto")
     for row, claim in enumerate(ids):
         for col, cand in enumerate(shown):
             ax.text(col, row, _VERDICT_MARK.get(full.at[cand, f"{claim}: verdict"], "?"), ha="center", va="center",
-                    fontsize=7)
-    ax.set_xticks(range(len(shown)), shown, rotation=45, ha="right", fontsize=8)
-    ax.set_yticks(range(len(ids)), ids, fontsize=7)
-    fig.colorbar(image, ax=ax, label="discrepancy [-] (R reproduced, Q qualitatively, N not, P pending)")
-    ax.set_title("Claims of the best candidates (full fidelity)", fontsize=9)
+                    fontsize="small")
+    # tick labels are made at draw time, after the notation decorator: in notation here
+    ax.set_xticks(range(len(shown)), [math_text(s) for s in shown], rotation=45, ha="right")
+    ax.set_yticks(range(len(ids)), [math_text(i) for i in ids])
+    fig.colorbar(image, ax=ax, label="discrepancy [-]")
+    fig.suptitle("Claims of the best candidates (full fidelity)\nR reproduced, Q qualitatively, N not, P pending")
     return fig
 
 
+@in_notation
 def search_score_by_dimension_plot(candidates: pd.DataFrame, dimensions: Sequence) -> Figure:
     """Score [-] (scored claims) against each dimension's value, one panel per dimension, by stage.
 
@@ -62,7 +70,7 @@ def search_score_by_dimension_plot(candidates: pd.DataFrame, dimensions: Sequenc
     """
     ncols = 4
     nrows = int(np.ceil(len(dimensions) / ncols))
-    fig = Figure(figsize=(3.0 * ncols, 2.3 * nrows), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 1.7 * nrows + 0.2), layout="constrained")
     for k, d in enumerate(dimensions):
         ax = fig.add_subplot(nrows, ncols, k + 1)
         for stage, (colour, size) in _STAGE_STYLE.items():
@@ -74,12 +82,11 @@ def search_score_by_dimension_plot(candidates: pd.DataFrame, dimensions: Sequenc
         if d.numeric and d.scale == "log":
             ax.set_xscale("log")
         if not d.numeric:
-            ax.set_xticks(range(len(d.choices)), [_short(c) for c in d.choices], fontsize=6)
-        ax.set_title(d.name, fontsize=8)
-        ax.tick_params(labelsize=7)
+            ax.set_xticks(range(len(d.choices)), [math_text(_short(_canon(c).replace('"', ""), 12)) for c in d.choices], rotation=30, ha="right")
+        ax.set_title(d.name, fontsize="small")  # a key name: it cannot wrap
         if k % ncols == 0:
-            ax.set_ylabel("score [-]", fontsize=8)
-    fig.axes[0].legend(fontsize=6)
+            ax.set_ylabel("score [-]")
+    legend_below(fig, [fig.axes[0].get_legend_handles_labels()], ncols=2)
     return fig
 
 
@@ -88,11 +95,13 @@ def _canon(value) -> str:
     return encode(value)
 
 
-def _short(value) -> str:
-    text = _canon(value).replace('"', "")
-    return text if len(text) <= 12 else text[:11] + "…"
+def _short(text, most: int) -> str:
+    """``text`` cut to at most ``most`` characters, the cut marked with an ellipsis."""
+    text = str(text)
+    return text if len(text) <= most else text[:most - 1] + "…"
 
 
+@in_notation
 def search_never_reproduced_plot(summary: pd.DataFrame) -> Figure:
     """The claims no candidate reproduces: the least discrepancy [-] reached, with the closest candidate.
 
@@ -103,7 +112,7 @@ def search_never_reproduced_plot(summary: pd.DataFrame) -> Figure:
         are drawn.
     """
     rows = summary[summary["section"] == "never_reproduced"]
-    fig = Figure(figsize=(8.0, 1.2 + 0.3 * max(len(rows), 1)), layout="constrained")
+    fig = Figure(figsize=figure_size("page", 0.9 + 0.22 * max(len(rows), 1)), layout="constrained")
     ax = fig.add_subplot()
     if len(rows) == 0:
         ax.text(0.5, 0.5, "every claim is reproduced by some candidate", ha="center", va="center")
@@ -111,10 +120,11 @@ def search_never_reproduced_plot(summary: pd.DataFrame) -> Figure:
         return fig
     y = np.arange(len(rows))
     ax.barh(y, rows["value"].fillna(0), color="tab:red")
-    for k, (value, detail) in enumerate(zip(rows["value"], rows["detail"])):
-        ax.text(0.02 if np.isnan(value) else value + 0.02, k, str(detail)[:70], va="center", fontsize=6)
-    ax.set_yticks(y, rows["item"], fontsize=7)
+    for k, detail in enumerate(rows["detail"]):  # beside the axes (x in axes units), where the layout makes room
+        ax.text(1.02, k, textwrap.fill(_short(detail, 120), 60), transform=ax.get_yaxis_transform(), va="center",
+                fontsize="x-small")
+    ax.set_yticks(y, [math_text(i) for i in rows["item"]])
     ax.invert_yaxis()
     ax.set_xlabel("least discrepancy reached by any candidate [-]")
-    ax.set_title("Claims no candidate reproduces", fontsize=9)
+    ax.set_title("Claims no candidate reproduces")
     return fig
