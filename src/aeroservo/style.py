@@ -2,24 +2,30 @@
 
 Every plotting function of the package is decorated with :func:`styled`: it builds its figure
 inside the style (shipped in the package, :data:`STYLE`), makes each axis' first ticks there too
-(the ticks a later draw adds copy them). A figure is then the same wherever it is saved, whatever
-the caller's own ``rcParams``.
+(the ticks a later draw adds copy them) and fits the titles to their width. A figure is then the
+same wherever it is saved, whatever the caller's own ``rcParams``.
 """
 from __future__ import annotations
 
 import functools
 import importlib.resources
+import re
 
 import matplotlib.style
 from matplotlib.figure import Figure
 
-__all__ = ["STYLE", "WIDTHS", "figure_size", "styled", "legend_below"]
+__all__ = ["STYLE", "WIDTHS", "figure_size", "styled", "fit_titles", "legend_below"]
 
 #: The style file, inside the installed package.
 STYLE = importlib.resources.files(__package__) / "aeroservo.mplstyle"
 
 #: Figure widths [in] of J. Aircraft (AIAA): one column, and the full page (two columns).
 WIDTHS = {"column": 3.5, "page": 7.0}
+
+# a word of a title: a run of characters without spaces, a math span ($...$) counting as one; an
+# assignment ("$a_e$ = -0.4") is one word, so a line never ends at its "="
+_WORD = re.compile(r"(?:\$[^$]*\$|[^\s$])+(?: = (?:\$[^$]*\$|[^\s$])+)*")
+
 
 def figure_size(width: str, height: float) -> tuple[float, float]:
     """``(width, height)`` in inches for a named journal width.
@@ -79,5 +85,38 @@ def styled(plot):
             for ax in fig.axes:  # ticks are made lazily: the first here, in the style
                 for axis in (ax.xaxis, ax.yaxis):
                     axis.get_major_ticks(1), axis.get_minor_ticks(1)
+            fit_titles(fig)
         return fig
     return wrapper
+
+
+def _wrap(text, width: float) -> None:
+    """Break ``text``'s lines at spaces (never inside ``$...$``) so each is at most ``width`` pixels wide."""
+    lines = []
+    for paragraph in text.get_text().split("\n"):
+        line = ""
+        for word in _WORD.findall(paragraph):
+            trial = f"{line} {word}" if line else word
+            text.set_text(trial)
+            if line and text.get_window_extent().width > width:
+                lines.append(line)
+                trial = word
+            line = trial
+        lines.append(line)
+    text.set_text("\n".join(lines))
+
+
+def fit_titles(fig: Figure) -> None:
+    """Wrap every axes title wider than its axes, and every figure text wider than the figure.
+
+    Parameters
+    ----------
+    fig : Figure
+        Not drawn: an axes' width is its width before the layout (the subplot parameters'),
+        which a constrained layout mostly widens (so a title may wrap sooner than it must).
+    """
+    limits = [(ax.title, ax.get_position().width * fig.bbox.width) for ax in fig.axes if ax.get_visible()]
+    limits += [(t, 0.96 * fig.bbox.width) for t in fig.texts]
+    for text, width in limits:
+        if text.get_text() and text.get_window_extent().width > width:
+            _wrap(text, width)
