@@ -18,22 +18,27 @@ from .contracts import speed_columns
 from .lqr_status import is_usable_lqr_status
 from .style import figure_size, legend_below, styled
 
-__all__ = ["SYMBOLS", "math_text", "in_notation", "boundaries_plot", "envelope_plot", "cost_contour_plot", "pole_zero_plot",
+__all__ = ["SYMBOLS", "math_text", "in_notation", "boundaries_plot", "envelope_plot", "cost_contour_plot",
+           "pole_zero_plot",
            "root_locus_plot",
            "tailoring_history_plot", "sensitivity_history_plot", "assumption_sweep_plot", "answer_envelope_plot",
            "answer_history_plot", "answer_root_locus_plot"]
 
 #: The mathematical notation of every identifier a figure may show: the one definition of each symbol.
 SYMBOLS = {"a_e": r"$a_e$", "x_bar": r"$\bar x$", "U_des": r"$\bar U_{des}$", "Q_theta": r"$Q_\theta$",
-           "F_s": r"$F_s$", "b_t/b": r"$b_t/b$", "omega_h": r"$\omega_h$", "tail_ratio": r"$b_t/b$"}
-_IDENTIFIER = re.compile(r"(?<![\w\\{])(" + "|".join(re.escape(k) for k in sorted(SYMBOLS, key=len, reverse=True))
-                         + r")(\d*)(?![\w/])")
+           "F_s": r"$F_s$", "b_t/b": r"$b_t/b$", "omega_h": r"$\omega_h$", "tail_ratio": r"$b_t/b$",
+           "x_beta": r"$x_\beta$"}
+# an identifier, also as the last part of a name (aircraft_move_Q_theta), with an optional derivative
+# ``d`` (dF_s/dQ_theta) and a speed index (F_s2)
+_IDENTIFIER = re.compile(r"(?<![A-Za-z0-9\\{])(d?)("
+                         + "|".join(re.escape(k) for k in sorted(SYMBOLS, key=len, reverse=True)) + r")(\d*)(?!\w)")
 
 
 def math_text(text: str) -> str:
     """``text`` with every raw identifier of :data:`SYMBOLS` outside ``$...$`` in its notation.
 
-    ``F_s2`` (an index with its speed) becomes ``$F_{s2}$``; text already between dollars is kept.
+    ``F_s2`` (an index with its speed) becomes ``$F_{s2}$``, a derivative ``dF_s`` becomes
+    ``$\\partial F_s$``; text already between dollars is kept.
 
     Parameters
     ----------
@@ -46,8 +51,9 @@ def math_text(text: str) -> str:
         The text in mathematical notation, for matplotlib's mathtext.
     """
     def symbol(m):
-        math = SYMBOLS[m.group(1)]
-        return math if not m.group(2) else math[:-2] + "{" + math[-2] + m.group(2) + "}$"
+        math = SYMBOLS[m.group(2)]
+        math = math if not m.group(3) else math[:-2] + "{" + math[-2] + m.group(3) + "}$"
+        return math if not m.group(1) else r"$\partial " + math[1:]
     parts = str(text).split("$")
     parts[::2] = [_IDENTIFIER.sub(symbol, part) for part in parts[::2]]
     return "$".join(parts)

@@ -82,7 +82,8 @@ def search_score_by_dimension_plot(candidates: pd.DataFrame, dimensions: Sequenc
         if d.numeric and d.scale == "log":
             ax.set_xscale("log")
         if not d.numeric:
-            ax.set_xticks(range(len(d.choices)), [math_text(_short(_canon(c).replace('"', ""), 12)) for c in d.choices], rotation=30, ha="right")
+            choices = [math_text(_short(_canon(c).replace('"', ""), 12)) for c in d.choices]
+            ax.set_xticks(range(len(d.choices)), choices, rotation=30, ha="right")
         ax.set_title(d.name, fontsize="small")  # a key name: it cannot wrap
         if k % ncols == 0:
             ax.set_ylabel("score [-]")
