@@ -218,6 +218,19 @@ def test_crossing_marker_entries_only_with_their_markers():
     assert "recovery (mode restabilises)" in labels and "further onset" not in labels
 
 
+def test_sweep_cells_show_the_signed_change_in_contrasting_ink():
+    table = pd.DataFrame({"assumption": ["baseline", "baseline", "k", "k"], "value": ["", "", "1", "1"],
+                          "metric": ["m1", "m2", "m1", "m2"], "result": [2.0, 4.0, 0.5, 4.04],
+                          "baseline": [2.0, 4.0, 2.0, 4.0], "change": [0.0, 0.0, -1.5, 0.04], "appears": 0})
+    fig = plots.assumption_sweep_plot(table)
+    change, side = fig.axes[:2]
+    norm = change.images[0].norm
+    assert norm.vmin == -norm.vmax  # one diverging scale, centred at 0
+    # -75 % (beyond the scale: the darkest blue) in white, +1 % (near white) in black
+    assert {t.get_text(): t.get_color() for t in change.texts} == {"\N{MINUS SIGN}75": "white", "+1.0": "black"}
+    assert [t.get_text() for t in side.texts] == ["2", "4"]  # the absolute values: the table beside
+
+
 def _is_round(ticks):
     """Evenly spaced ticks at multiples of 1, 2, 2.5 or 5 times a power of ten."""
     ticks = np.asarray(ticks, dtype=float)

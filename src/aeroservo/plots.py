@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import re
+import textwrap
 
 import numpy as np
 import pandas as pd
@@ -489,9 +490,51 @@ def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: st
     return fig
 
 
+#: The signed change [%] where the sweep's diverging colour scale saturates, the same both ways (centred at 0).
+_SWEEP_CLIP = 50.0
+
+
+def _signed(text: str) -> str:
+    """``text`` with a typographic minus, as the tick labels have."""
+    return text.replace("-", "\N{MINUS SIGN}")
+
+
+def _sweep_cell(r) -> tuple[float, str]:
+    """A variant's signed change from the baseline [%] (±inf: the result exists only in the variant,
+    "new", or only in the baseline, "gone") and its cell text (blank when unmoved)."""
+    if r.appears:
+        return np.sign(r.appears) * np.inf, "new" if r.appears > 0 else "gone"
+    if not np.isfinite(r.change):
+        return 0.0, ""  # missing under both
+    percent = 100.0 * r.change / (abs(r.baseline) if r.baseline != 0 else 1.0)
+    if abs(percent) < 0.05:
+        return 0.0, ""
+    return percent, _signed(f"{percent:+.0f}" if abs(percent) >= 9.95 else f"{percent:+.1f}")
+
+
+def _ink_on(rgba) -> str:
+    """Black or white, whichever contrasts more with a cell of colour ``rgba`` (WCAG relative luminance)."""
+    linear = [c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in rgba[:3]]
+    return "black" if 0.2126 * linear[0] + 0.7152 * linear[1] + 0.0722 * linear[2] > 0.179 else "white"
+
+
+def _two_lines(metric: str) -> str:
+    """A key result's name in lines of at most 34 characters, never broken at an assignment's "="."""
+    return textwrap.fill(metric.replace(" = ", "\N{NO-BREAK SPACE}=\N{NO-BREAK SPACE}"), 34)
+
+
+def _baseline_table(ax, metrics, baseline) -> None:
+    """The baseline's absolute value of each key result, one row per metric, beside the change map."""
+    ax.set_axis_off()
+    ax.set_xlim(0.0, 1.0)
+    for i, metric in enumerate(metrics):
+        ax.text(0.9, i, _signed(f"{baseline.get(metric, np.nan):.4g}"), ha="right", va="center")
+    ax.set_title("baseline", loc="right")
+
+
 @in_notation
 def assumption_sweep_plot(table: pd.DataFrame, *, title: str | None = None) -> Figure:
-    """How far each assumption's alternatives move each key result (issue: assumptions sweep).
+    """How far each assumption's alternatives move each key result: one row per result, one column per variant.
 
     Parameters
     ----------
@@ -503,32 +546,38 @@ def assumption_sweep_plot(table: pd.DataFrame, *, title: str | None = None) -> F
 
     Notes
     -----
-    Colour is the change relative to the baseline (clipped at ±50 %); each cell is annotated with
-    the variant's result ("∞": no such instability below the speed range; "none": no such feature).
+    Colour and cell text are the same number, the signed change from the baseline [%], on one
+    diverging scale centred at 0 (saturating at ±50 %; "new" / "gone": the result exists only in the
+    variant / only in the baseline); the text is black or white by the cell's luminance. The
+    baseline's absolute values are the table beside the map; every variant's are in ``table``.
     """
     variants = table[table["assumption"] != "baseline"]
-    rows = list(dict.fromkeys(zip(variants["assumption"], variants["value"])))
+    columns = list(dict.fromkeys(zip(variants["assumption"], variants["value"])))
     metrics = list(dict.fromkeys(table["metric"]))
-    rel = np.full((len(rows), len(metrics)), np.nan)
-    text = [["" for _ in metrics] for _ in rows]
+    percent = np.zeros((len(metrics), len(columns)))
+    text = np.full(percent.shape, "", dtype=object)
     for r in variants.itertuples():
-        i, j = rows.index((r.assumption, r.value)), metrics.index(r.metric)
-        scale = abs(r.baseline) if np.isfinite(r.baseline) and r.baseline != 0 else 1.0
-        rel[i, j] = r.change / scale if np.isfinite(r.change) else (np.sign(r.appears) if r.appears else 0.0)
-        text[i][j] = ("none" if np.isnan(r.result) else "∞" if np.isinf(r.result) else f"{r.result:.3g}")
-    fig = Figure(figsize=(1.0 * len(metrics) + 4.5, 0.42 * len(rows) + 3.2), layout="constrained")
-    ax = fig.subplots()
-    im = ax.imshow(np.clip(rel, -0.5, 0.5) * 100, cmap="RdBu_r", vmin=-50, vmax=50, aspect="auto")
-    for i in range(len(rows)):
-        for j in range(len(metrics)):
-            ax.text(j, i, text[i][j], ha="center", va="center", fontsize=6.5)
-    base = table[table["assumption"] == "baseline"].set_index("metric")["result"]
-    ax.set_xticks(range(len(metrics)), [math_text(f"{m}\n(baseline {base.get(m, np.nan):.3g})") for m in metrics],
-                  rotation=60, ha="right", fontsize=6.5)
-    ax.set_yticks(range(len(rows)), [math_text(f"{a} = {v}") for a, v in rows], fontsize=7)
-    fig.colorbar(im, ax=ax, label="change from baseline [%] (clipped at ±50)")
+        i, j = metrics.index(r.metric), columns.index((r.assumption, r.value))
+        percent[i, j], text[i, j] = _sweep_cell(r)
+    fig = Figure(figsize=figure_size("page", 0.25 * len(metrics) + 2.2), layout="constrained")
+    ax, side = fig.subplots(1, 2, sharey=True, width_ratios=[len(columns), 2.0])
+    image = ax.imshow(np.clip(percent, -_SWEEP_CLIP, _SWEEP_CLIP), cmap="RdBu_r", vmin=-_SWEEP_CLIP,
+                      vmax=_SWEEP_CLIP, aspect="auto")
+    for (i, j), cell in np.ndenumerate(text):
+        if cell:
+            ax.text(j, i, cell, ha="center", va="center", fontsize="small",
+                    color=_ink_on(image.cmap(image.norm(np.clip(percent[i, j], -_SWEEP_CLIP, _SWEEP_CLIP)))))
+    ax.xaxis.tick_top()
+    # tick labels are made at draw time, after the notation decorator: in notation here; two lines each
+    ax.set_xticks(range(len(columns)), [math_text(f"{a} =\n{v}") for a, v in columns], rotation=90)
+    ax.set_yticks(range(len(metrics)), [math_text(_two_lines(m)) for m in metrics])
+    ax.tick_params(length=0)
+    _baseline_table(side, metrics, table[table["assumption"] == "baseline"].set_index("metric")["result"])
+    fig.colorbar(image, ax=[ax, side], location="bottom", shrink=0.6, extend="both",
+                 ticks=np.linspace(-_SWEEP_CLIP, _SWEEP_CLIP, 5), label=f"change from the baseline [%]; beyond "
+                                                                       f"±{_SWEEP_CLIP:g} at the ends")
     if title:
-        ax.set_title(title)
+        fig.suptitle(title)
     return fig
 
 
