@@ -1,15 +1,22 @@
 """Plot functions: data in, Figure out; failures are marked, not dropped."""
+import copy
 import functools
+import io
 import re
+from pathlib import Path
 
 import matplotlib.lines
 import matplotlib.text
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from matplotlib.figure import Figure
 
-from aeroservo import plots
+import search_synthetic
+from aeroservo import plots, search
+from aeroservo.models import Aircraft
+from aeroservo.supported import answer_labels
 
 
 def _cost_frame(failed=()):
@@ -82,7 +89,7 @@ def test_envelope_plot_draws_the_exact_flutter_speed_and_its_difference():
 # Style (issue 19): every visible text in mathematical notation, ...
 # ---------------------------------------------------------------------------------------------
 
-_RAW = re.compile(r"(?<![A-Za-z\\{])(x_bar|Q_theta|U_des|a_e|F_s|omega_h|b_t/b)")
+_RAW = re.compile(r"(?<![A-Za-z\\{])(x_bar|Q_theta|U_des|a_e|F_s|dF_s|omega_h|b_t/b|x_beta)")
 
 
 def _history():
@@ -309,3 +316,174 @@ def test_a_crowded_boundary_panel_keeps_its_legend_off_the_data():
     fig = plots.boundaries_plot(summary, crossings, group="tail_ratio [-]", U_max=15.0)
     assert _points_under_legends(fig) == []
 
+
+# ---------------------------------------------------------------------------------------------
+# Every figure the pipeline makes (issue 19): drawn by its plotting function from the committed
+# reference tables, with the pipeline's titles (a study's prefixed with its name, as
+# workflow/rules/common.smk's study_title writes them), checked for clipped text, legends over
+# data and raw identifiers. The search figures use the synthetic search (tests/search_synthetic.py).
+# ---------------------------------------------------------------------------------------------
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())
+OMEGA_H, U_MAX = CONFIG["airfoil"]["omega_h"], CONFIG["open_loop"]["airfoil"]["U_max"]
+STUDY = "seconds_weighting: "  # the longest study name today
+
+
+def _reference(name, **kwargs):
+    return pd.read_csv(ROOT / "results" / "reference" / "data" / f"{name}.csv", **kwargs)
+
+
+def _envelope(udes, prefix=""):
+    series = [("open loop", _reference("fig06_open_loop_boundaries"), _reference("fig06_open_loop_crossings"), "-"),
+              (rf"closed loop ($\bar U_{{des}}$ = {udes})", _reference(f"fig06_closed_loop_udes{udes}_boundaries"),
+               _reference(f"fig06_closed_loop_udes{udes}_crossings"), "--")]
+    return plots.envelope_plot(series, U_max=U_MAX, exact=_reference("fig06_exact_flutter"),
+                               title=rf"{prefix}Airfoil: stability boundaries, LQR law designed at $\bar U_{{des}}$ = {udes}")
+
+
+def _paper_figures(prefix=""):
+    """Figs. 2-13 as figures.smk draws them (``prefix``: a study's name)."""
+    pz = dict(panels="structure", time_scale=OMEGA_H)
+    parameters = {run: CONFIG["tailoring"][run]["settings"]["parameters"] for run in ("airfoil", "aircraft")}
+    locus = r"closed-loop velocity root loci (eigenvalues of $A(\bar U) + BG$)"
+    return {
+        "fig02": lambda: plots.boundaries_plot(
+            _reference("fig02_boundaries"), _reference("fig02_crossings"), group="tail_ratio [-]", group_label="$b_t/b$",
+            U_max=U_MAX, title=rf"{prefix}Aircraft, open loop ($\bar x_t = 10$, $\bar x = 5$): boundaries vs tail size $b_t/b$"),
+        "fig03": lambda: plots.cost_contour_plot(_reference("fig03_cost"), _reference("fig03_open_loop_boundaries"),
+                                                 title=rf"{prefix}Aircraft (no tail, $\bar x = 5$): LQR cost $J$"),
+        "fig04": lambda: plots.pole_zero_plot(_reference("fig04_poles_zeros"), **pz, title=(
+            rf"{prefix}Aircraft (no tail, $\bar x = 5$): poles and channel zeros vs $\bar U$")),
+        "fig05": lambda: plots.cost_contour_plot(_reference("fig05_cost"), _reference("fig05_open_loop_boundaries"),
+                                                 title=f"{prefix}Airfoil: LQR cost $J$"),
+        **{f"fig06_udes{u:g}" if u != CONFIG["closed_loop"]["U_des"][0] else "fig06":
+           functools.partial(_envelope, f"{u:.1f}", prefix) for u in CONFIG["closed_loop"]["U_des"]},
+        "fig07": lambda: plots.tailoring_history_plot(_reference("fig07_airfoil_history"), parameters["airfoil"],
+                                                      title=f"{prefix}Airfoil tailoring: design-cycle history"),
+        "fig08": lambda: plots.pole_zero_plot(_reference("fig08_poles_zeros"), **pz,
+                                              title=rf"{prefix}Airfoil: poles and channel zeros vs $\bar U$"),
+        "fig09": lambda: plots.root_locus_plot(_reference("fig09_root_locus"), panels="design", time_scale=OMEGA_H,
+                                               title=f"{prefix}Airfoil: {locus}"),
+        "fig10": lambda: plots.tailoring_history_plot(_reference("fig10_aircraft_history"), parameters["aircraft"],
+                                                      title=f"{prefix}Aircraft tailoring (no tail): design-cycle history"),
+        "fig11": lambda: plots.sensitivity_history_plot(_reference("fig10_aircraft_history"), "Q_theta", title=(
+            rf"{prefix}Aircraft: optimal sensitivities $\partial F_s / \partial Q_\theta$ per design cycle")),
+        "fig12": lambda: plots.pole_zero_plot(_reference("fig12_poles_zeros"), **pz, title=(
+            rf"{prefix}Aircraft, modified structure: poles and channel zeros vs $\bar U$")),
+        "fig13": lambda: plots.root_locus_plot(_reference("fig13_root_locus"), panels="design", time_scale=OMEGA_H,
+                                               title=f"{prefix}Aircraft: {locus}"),
+    }
+
+
+def _answer_figures():
+    """The answer figures as workflow/scripts/answer_figures.py draws them."""
+    search_dir = ROOT / "results" / "reference" / "search"
+    supported = pd.read_csv(search_dir / "supported.csv", dtype={"candidate": str}, usecols=["candidate"])
+    summary = pd.read_csv(search_dir / "summary.csv", keep_default_na=False, na_values={"value": [""]})
+    labels = answer_labels(summary, supported)
+    parameters = {run: CONFIG["tailoring"][run]["settings"]["parameters"] for run in ("airfoil", "aircraft")}
+    read = functools.partial(_reference, dtype={"candidate": str})
+    n = f"{len(supported)} supported candidates"
+    return {
+        "answer_fig06": lambda: plots.answer_envelope_plot(read("answer_fig06_boundaries"), labels, U_max=U_MAX, title=(
+            r"Airfoil: stability boundaries, LQR law designed at $\bar U_{des}$ = 6")),
+        "answer_fig07": lambda: plots.answer_history_plot(read("answer_fig07_histories"), parameters["airfoil"], labels,
+                                                          title=f"Airfoil tailoring: design-cycle history ({n})"),
+        "answer_fig10": lambda: plots.answer_history_plot(read("answer_fig10_histories"), parameters["aircraft"], labels,
+                                                          title=f"Aircraft tailoring (no tail): design-cycle history ({n})"),
+        "answer_fig13": lambda: plots.answer_root_locus_plot(read("answer_fig13_root_locus"), labels, time_scale=OMEGA_H,
+                                                             title=r"Aircraft: closed-loop velocity root loci "
+                                                                   r"(eigenvalues of $A(\bar U) + BG$)"),
+    }
+
+
+@functools.lru_cache(maxsize=1)
+def _synthetic_search():
+    config = copy.deepcopy(CONFIG)
+    config["reconstruction_search"].update(candidates=16, second_seed={"seed": 7, "candidates": 8},
+                                           evaluator="search_synthetic:evaluate")
+    config["reconstruction_search"]["claims"]["unscored"] = ["figD_pending"]  # the synthetic claims'
+    out = search.run_search(config, search_synthetic.evaluate)
+    dims = search.parse_dimensions(config, config["reconstruction_search"]["dimensions"])
+    candidates = pd.read_csv(io.StringIO(out["candidates"].to_csv(index=False)),
+                             dtype={d.name: str for d in dims if not d.numeric})
+    return candidates, out["summary"], dims
+
+
+def _other_figures():
+    """Fig. 1, the sweep, the search's figures and the rule graph."""
+    from aeroservo.rulegraph import rule_graph_plot
+    from aeroservo.schematic import aircraft_schematic_plot
+    from aeroservo.search_plots import (search_claims_plot, search_never_reproduced_plot,
+                                        search_score_by_dimension_plot)
+    sweep = _reference("assumption_sweep", dtype={"value": str}, keep_default_na=False, na_values=[""])
+    edges = [("cost_grid", "figures_paper"), ("airfoil_tailoring", "figures_paper"), ("figures_paper", "report"),
+             ("assumption_variants_1of2", "assumption_sweep"), ("assumption_sweep", "report")]
+    shown = lambda c: list(c.loc[c["stage"] == "full", "candidate"].head(5)) + ["default"]  # noqa: E731
+    return {
+        "fig01": lambda: aircraft_schematic_plot(Aircraft()),
+        "assumption_sweep": lambda: plots.assumption_sweep_plot(
+            sweep, title="What the paper did not state: how each assumption moves the key results"),
+        "search_claims": lambda: search_claims_plot(_synthetic_search()[0], shown(_synthetic_search()[0])),
+        "search_score_by_dimension": lambda: search_score_by_dimension_plot(*_synthetic_search()[::2]),
+        "search_never_reproduced": lambda: search_never_reproduced_plot(_synthetic_search()[1]),
+        "rulegraph": lambda: rule_graph_plot(edges, title="The pipeline's rules (snakemake --rulegraph; target `all` "
+                                                          "not drawn)"),
+    }
+
+
+_PIPELINE = {**_paper_figures(), **{f"study {k}": v for k, v in _paper_figures(STUDY).items()
+                                     if k in ("fig05", "fig06", "fig07")},
+             **_answer_figures(), **_other_figures()}
+
+
+
+
+def _unshown_tick_labels(fig):
+    """Tick labels matplotlib keeps but does not draw: those of ticks outside their axis' view."""
+    hidden = set()
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            lo, hi = sorted(axis.get_view_interval())
+            tol = 1e-9 * max(abs(lo), abs(hi), 1.0)
+            for tick in [*axis.get_major_ticks(), *axis.get_minor_ticks()]:
+                if not lo - tol <= tick.get_loc() <= hi + tol:
+                    hidden |= {id(tick.label1), id(tick.label2)}
+    return hidden
+
+
+def _clipped_texts(fig):
+    """Visible texts (titles, labels, tick labels, legends, annotations) reaching outside the drawn figure."""
+    inside = fig.bbox.padded(1.0)  # a pixel of rounding
+    hidden = _unshown_tick_labels(fig)
+    clipped = []
+    for text in fig.findobj(matplotlib.text.Text):
+        if text.get_visible() and text.get_text().strip() and id(text) not in hidden:
+            box = text.get_window_extent()
+            if not (inside.x0 <= box.x0 and box.x1 <= inside.x1 and inside.y0 <= box.y0 and box.y1 <= inside.y1):
+                clipped.append(text.get_text())
+    return clipped
+
+
+def test_every_figure_of_the_report_is_tested():
+    figures = yaml.safe_load((ROOT / "paper" / "figures.yaml").read_text())["figures"]
+    shown = {Path(image).stem for figure in figures for image in figure["images"]}
+    assert shown <= set(_PIPELINE), sorted(shown - set(_PIPELINE))
+
+
+@pytest.mark.parametrize("name", list(_PIPELINE))
+def test_pipeline_figure_text_fits_legends_clear_and_notation(name):
+    fig = _PIPELINE[name]()
+    fig.draw_without_rendering()  # once: the checks below read the drawn figure
+    assert _clipped_texts(fig) == [], f"{name}: text outside the figure"
+    assert _points_under_legends(fig, draw=False) == [], f"{name}: a legend covers data"
+    raw = [s for s in _visible_texts(fig, draw=False) if any(_RAW.search(part) for part in s.split("$")[::2])]
+    assert raw == [], f"{name}: raw identifiers in {raw}"
+
+
+def test_a_text_past_the_figure_edge_is_caught():
+    fig = Figure(figsize=(2.0, 1.0))
+    fig.text(0.9, 0.5, "a long text past the edge")
+    fig.draw_without_rendering()
+    assert _clipped_texts(fig) == ["a long text past the edge"]
