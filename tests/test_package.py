@@ -192,6 +192,7 @@ def test_a_wheel_builds_and_installs_in_a_fresh_venv(tmp_path):
         names = set(archive.namelist())
     modules = {f"aeroservo/{p.name}" for p in (ROOT / "src" / "aeroservo").glob("*.py")}
     assert modules <= names, sorted(modules - names)
+    assert "aeroservo/aeroservo.mplstyle" in names  # the figure style (aeroservo.style.STYLE)
     assert f"aeroservo-{PYPROJECT['version']}.dist-info/licenses/LICENSE" in names, sorted(names)
     python = venv / "bin" / "python"
     alone = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # nothing but the venv

@@ -5,6 +5,7 @@ import io
 import re
 from pathlib import Path
 
+import matplotlib
 import matplotlib.lines
 import matplotlib.text
 import numpy as np
@@ -14,7 +15,7 @@ import yaml
 from matplotlib.figure import Figure
 
 import search_synthetic
-from aeroservo import plots, search
+from aeroservo import plots, search, style
 from aeroservo.models import Aircraft
 from aeroservo.supported import answer_labels
 
@@ -476,6 +477,8 @@ def test_every_figure_of_the_report_is_tested():
 def test_pipeline_figure_text_fits_legends_clear_and_notation(name):
     fig = _PIPELINE[name]()
     fig.draw_without_rendering()  # once: the checks below read the drawn figure
+    if name != "rulegraph":  # a diagram as large as the graph it draws
+        assert fig.get_figwidth() in style.WIDTHS.values(), f"{name}: {fig.get_figwidth()} in wide"
     assert _clipped_texts(fig) == [], f"{name}: text outside the figure"
     assert _points_under_legends(fig, draw=False) == [], f"{name}: a legend covers data"
     raw = [s for s in _visible_texts(fig, draw=False) if any(_RAW.search(part) for part in s.split("$")[::2])]
@@ -487,3 +490,13 @@ def test_a_text_past_the_figure_edge_is_caught():
     fig.text(0.9, 0.5, "a long text past the edge")
     fig.draw_without_rendering()
     assert _clipped_texts(fig) == ["a long text past the edge"]
+
+
+def test_figures_are_drawn_in_the_package_style_whatever_the_callers_rcparams():
+    assert style.STYLE.is_file()  # found through importlib.resources, as installed
+    with matplotlib.rc_context({"font.size": 20.0, "xtick.labelsize": 20.0, "legend.fontsize": 20.0}):
+        fig = plots.sensitivity_history_plot(_history(), "Q_theta")
+    fig.draw_without_rendering()
+    assert {t.get_fontsize() for t in fig.axes[0].get_xticklabels()} == {7.0}
+    assert {t.get_fontsize() for t in fig.legends[0].get_texts()} == {7.0}
+    assert fig.axes[0].xaxis.label.get_fontsize() == 8.0
