@@ -31,8 +31,8 @@ figures = {
     "fig13": answer_root_locus_plot(read("fig13"), labels, time_scale=p.time_scale,
                                     title=r"Aircraft: closed-loop velocity root loci (eigenvalues of $A(\bar U) + BG$)"),
 }
-# 100 dpi, not the paper figures' 150: the four are embedded in the report as well, and at 150 they
-# were 0.77 MB of PNG, 1 MB of the page (main's test_report_contents keeps the page under 5 MB)
+# the paper figures' 150 dpi: at the style's 7 in wide the four are as many pixels as they were at
+# 100 dpi and up to 11.8 in (the report page stays under test_report_contents' 5 MB)
 for fig, figure in figures.items():
-    adapter.save_figure(figure, out[f"{fig}_png"], out[f"{fig}_pdf"], dpi=100)
+    adapter.save_figure(figure, out[f"{fig}_png"], out[f"{fig}_pdf"])
     log.info("%s: %s, %s", fig, out[f"{fig}_png"], out[f"{fig}_pdf"])
