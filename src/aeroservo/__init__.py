@@ -5,8 +5,9 @@ The public namespace is listed in ``__all__``; the submodules hold the rest:
 stability index), ``flutter`` (exact-Theodorsen oracle), ``riccati`` (checked Riccati solves),
 ``cost_grid_kernel`` (batched cost grids), ``transmission_zeros`` (verified channel zeros),
 ``lqr_status`` (statuses and which are usable), ``matrix_checks``, ``control`` (LQR laws on the
-models), ``sensitivity`` and ``tailoring`` (the design cycle), ``plots`` and ``schematic``
-(figures), ``verify``, ``costs`` (a build's CPU time, estimated before it runs).
+models), ``sensitivity`` and ``tailoring`` (the design cycle), ``plots``, ``schematic`` and
+``style`` (figures, and their one style), ``verify``, ``costs`` (a build's CPU time, estimated
+before it runs).
 
 Names and submodules are imported on first use (PEP 562), so ``import aeroservo`` costs almost
 nothing and a pipeline job loads only what it uses (a plotting job never imports scipy).
@@ -37,8 +38,8 @@ _EXPORTS = {
 }
 _SUBMODULES = {"answer", "cases", "claims", "cli", "contracts", "control", "cost_grid_kernel", "costs", "evaluation",
                "flutter", "lqr_status", "matrix_checks", "models", "plots", "products", "reporting", "riccati", "ridges",
-               "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability", "supported", "sweeps",
-               "tailoring", "theodorsen",
+               "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability", "style", "supported",
+               "sweeps", "tailoring", "theodorsen",
                "transmission_zeros", "verify"}
 
 __all__ = list(_EXPORTS)
