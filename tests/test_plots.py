@@ -500,3 +500,9 @@ def test_figures_are_drawn_in_the_package_style_whatever_the_callers_rcparams():
     assert {t.get_fontsize() for t in fig.axes[0].get_xticklabels()} == {7.0}
     assert {t.get_fontsize() for t in fig.legends[0].get_texts()} == {7.0}
     assert fig.axes[0].xaxis.label.get_fontsize() == 8.0
+
+
+def test_cell_ink_contrasts_with_the_cell():
+    assert style.ink_on((0.0, 0.0, 0.0, 1.0)) == "white" and style.ink_on((1.0, 1.0, 1.0, 1.0)) == "black"
+    assert style.ink_on((0.4, 0.0, 0.12)) == "white"  # RdBu_r's dark red end
+    assert style.ink_on((0.96, 0.96, 0.96)) == "black"  # its white middle

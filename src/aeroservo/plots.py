@@ -17,7 +17,7 @@ from matplotlib.ticker import MaxNLocator
 
 from .contracts import speed_columns
 from .lqr_status import is_usable_lqr_status
-from .style import figure_size, legend_below, styled
+from .style import figure_size, ink_on, legend_below, styled
 
 __all__ = ["SYMBOLS", "math_text", "in_notation", "boundaries_plot", "envelope_plot", "cost_contour_plot",
            "pole_zero_plot",
@@ -512,12 +512,6 @@ def _sweep_cell(r) -> tuple[float, str]:
     return percent, _signed(f"{percent:+.0f}" if abs(percent) >= 9.95 else f"{percent:+.1f}")
 
 
-def _ink_on(rgba) -> str:
-    """Black or white, whichever contrasts more with a cell of colour ``rgba`` (WCAG relative luminance)."""
-    linear = [c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in rgba[:3]]
-    return "black" if 0.2126 * linear[0] + 0.7152 * linear[1] + 0.0722 * linear[2] > 0.179 else "white"
-
-
 def _two_lines(metric: str) -> str:
     """A key result's name in lines of at most 34 characters, never broken at an assignment's "="."""
     return textwrap.fill(metric.replace(" = ", "\N{NO-BREAK SPACE}=\N{NO-BREAK SPACE}"), 34)
@@ -566,7 +560,7 @@ def assumption_sweep_plot(table: pd.DataFrame, *, title: str | None = None) -> F
     for (i, j), cell in np.ndenumerate(text):
         if cell:
             ax.text(j, i, cell, ha="center", va="center", fontsize="small",
-                    color=_ink_on(image.cmap(image.norm(np.clip(percent[i, j], -_SWEEP_CLIP, _SWEEP_CLIP)))))
+                    color=ink_on(image.cmap(image.norm(np.clip(percent[i, j], -_SWEEP_CLIP, _SWEEP_CLIP)))))
     ax.xaxis.tick_top()
     # tick labels are made at draw time, after the notation decorator: in notation here; two lines each
     ax.set_xticks(range(len(columns)), [math_text(f"{a} =\n{v}") for a, v in columns], rotation=90)

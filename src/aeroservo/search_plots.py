@@ -13,7 +13,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from .plots import in_notation, math_text
-from .style import figure_size, legend_below
+from .style import figure_size, ink_on, legend_below
 
 __all__ = ["search_claims_plot", "search_score_by_dimension_plot", "search_never_reproduced_plot"]
 
@@ -48,6 +48,7 @@ def search_claims_plot(candidates: pd.DataFrame, shown: Sequence[str], cap: floa
     for row, claim in enumerate(ids):
         for col, cand in enumerate(shown):
             ax.text(col, row, _VERDICT_MARK.get(full.at[cand, f"{claim}: verdict"], "?"), ha="center", va="center",
+                    color=ink_on(image.cmap(image.norm(np.nan_to_num(disc[row, col], nan=cap)))),
                     fontsize="small")
     # tick labels are made at draw time, after the notation decorator: in notation here
     ax.set_xticks(range(len(shown)), [math_text(s) for s in shown], rotation=45, ha="right")

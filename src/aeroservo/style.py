@@ -14,7 +14,7 @@ import re
 import matplotlib.style
 from matplotlib.figure import Figure
 
-__all__ = ["STYLE", "WIDTHS", "figure_size", "styled", "fit_titles", "legend_below"]
+__all__ = ["STYLE", "WIDTHS", "figure_size", "styled", "fit_titles", "legend_below", "ink_on"]
 
 #: The style file, inside the installed package.
 STYLE = importlib.resources.files(__package__) / "aeroservo.mplstyle"
@@ -43,6 +43,23 @@ def figure_size(width: str, height: float) -> tuple[float, float]:
         A ``figsize``.
     """
     return WIDTHS[width], float(height)
+
+
+def ink_on(rgba) -> str:
+    """Black or white, whichever contrasts more with a background of colour ``rgba``.
+
+    Parameters
+    ----------
+    rgba : sequence of float
+        The background's sRGB colour [-] (each channel 0 to 1), e.g. a colour map's colour of a cell.
+
+    Returns
+    -------
+    str
+        ``"black"`` above the WCAG relative luminance 0.179 (equal contrast either way), else ``"white"``.
+    """
+    linear = [c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in rgba[:3]]
+    return "black" if 0.2126 * linear[0] + 0.7152 * linear[1] + 0.0722 * linear[2] > 0.179 else "white"
 
 
 def legend_below(fig: Figure, entries, ncols: int) -> None:
