@@ -151,11 +151,21 @@ def _visible_texts(fig, draw=True):
     return [t.get_text() for t in texts]
 
 
+def _raw_identifiers(fig, draw=True):
+    """Visible texts with a raw identifier outside ``$...$``; identifiers shown as typed
+    (in style.ID_FONT, e.g. claim ids) are exempt."""
+    if draw:
+        fig.draw_without_rendering()
+    ids = {t.get_text() for t in fig.findobj(matplotlib.text.Text) if style.ID_FONT in t.get_fontfamily()}
+    return [s for s in _visible_texts(fig, draw=False)
+            if s not in ids and any(_RAW.search(part) for part in s.split("$")[::2])]
+
+
 @pytest.mark.parametrize("name", _NAMES)
 def test_every_visible_text_is_in_mathematical_notation(name):
     fig = _figures()[name]
     assert list(_figures()) == _NAMES
-    raw = [s for s in _visible_texts(fig) if any(_RAW.search(part) for part in s.split("$")[::2])]
+    raw = _raw_identifiers(fig)
     assert raw == [], f"{name}: raw identifiers in {raw}"
 
 
@@ -439,6 +449,18 @@ _PIPELINE = {**_paper_figures(), **{f"study {k}": v for k, v in _paper_figures(S
              **_answer_figures(), **_other_figures()}
 
 
+def test_search_figures_show_claim_ids_as_typed():
+    from aeroservo.search_plots import search_claims_plot
+    candidates = _synthetic_search()[0]
+    renamed = candidates.rename(columns=lambda c: c.replace(": ", "_a_e: ", 1) if c.endswith(": verdict")
+                                or c.endswith(": discrepancy [-]") else c)
+    fig = search_claims_plot(renamed, ["default"])
+    fig.draw_without_rendering()
+    labels = fig.axes[0].get_yticklabels()
+    assert [t.get_text() for t in labels] == [c[: -len(": verdict")] for c in renamed if c.endswith(": verdict")]
+    assert all(t.get_text().endswith("_a_e") and style.ID_FONT in t.get_fontfamily() for t in labels)
+
+
 
 
 def _unshown_tick_labels(fig):
@@ -481,7 +503,7 @@ def test_pipeline_figure_text_fits_legends_clear_and_notation(name):
         assert fig.get_figwidth() in style.WIDTHS.values(), f"{name}: {fig.get_figwidth()} in wide"
     assert _clipped_texts(fig) == [], f"{name}: text outside the figure"
     assert _points_under_legends(fig, draw=False) == [], f"{name}: a legend covers data"
-    raw = [s for s in _visible_texts(fig, draw=False) if any(_RAW.search(part) for part in s.split("$")[::2])]
+    raw = _raw_identifiers(fig, draw=False)
     assert raw == [], f"{name}: raw identifiers in {raw}"
 
 

@@ -13,7 +13,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from .plots import in_notation, math_text
-from .style import figure_size, ink_on, legend_below
+from .style import ID_FONT, figure_size, ink_on, legend_below
 
 __all__ = ["search_claims_plot", "search_score_by_dimension_plot", "search_never_reproduced_plot"]
 
@@ -52,7 +52,7 @@ def search_claims_plot(candidates: pd.DataFrame, shown: Sequence[str], cap: floa
                     fontsize="small")
     # tick labels are made at draw time, after the notation decorator: in notation here
     ax.set_xticks(range(len(shown)), [math_text(s) for s in shown], rotation=45, ha="right")
-    ax.set_yticks(range(len(ids)), [math_text(i) for i in ids])
+    ax.set_yticks(range(len(ids)), ids, fontfamily=ID_FONT)
     fig.colorbar(image, ax=ax, label="discrepancy [-]")
     fig.suptitle("Claims of the best candidates (full fidelity)\nR reproduced, Q qualitatively, N not, P pending")
     return fig
@@ -125,7 +125,7 @@ def search_never_reproduced_plot(summary: pd.DataFrame) -> Figure:
     for k, detail in enumerate(rows["detail"]):  # beside the axes (x in axes units), where the layout makes room
         ax.text(1.02, k, textwrap.fill(_short(detail, 120), 60), transform=ax.get_yaxis_transform(), va="center",
                 fontsize="x-small")
-    ax.set_yticks(y, [math_text(i) for i in rows["item"]])
+    ax.set_yticks(y, rows["item"], fontfamily=ID_FONT)
     ax.invert_yaxis()
     ax.set_xlabel("least discrepancy reached by any candidate [-]")
     ax.set_title("Claims no candidate reproduces")

@@ -14,10 +14,14 @@ import re
 import matplotlib.style
 from matplotlib.figure import Figure
 
-__all__ = ["STYLE", "WIDTHS", "figure_size", "styled", "fit_titles", "legend_below", "ink_on"]
+__all__ = ["STYLE", "WIDTHS", "ID_FONT", "figure_size", "styled", "fit_titles", "legend_below", "ink_on"]
 
 #: The style file, inside the installed package.
 STYLE = importlib.resources.files(__package__) / "aeroservo.mplstyle"
+
+#: The font family of identifiers a reader looks up as typed (claim ids): shown literally, never
+#: in notation, so "fig07_final_a_e" reads as it does in ``results/claims.csv``.
+ID_FONT = "monospace"
 
 #: Figure widths [in] of J. Aircraft (AIAA): one column, and the full page (two columns).
 WIDTHS = {"column": 3.5, "page": 7.0}
