@@ -182,3 +182,22 @@ def test_claims_without_evidence_are_checked_but_in_no_score(reference):
     result = claims.evaluate_claims(table, reference, CONTEXT).set_index("id")
     assert set(result.index[result["no_evidence"] != ""]) == unscored
 
+
+
+# --- pinned on the references -------------------------------------------------------------------
+
+GOLDEN = ROOT / "tests" / "golden"
+
+
+def _golden_scores(scores: pd.DataFrame) -> str:
+    return scores.assign(**{"discrepancy [-]": scores["discrepancy [-]"].map(repr)}).to_csv(index=False)
+
+
+def test_claims_on_the_references_are_pinned_byte_for_byte(reference, scores, tmp_path):
+    """results/claims.csv as the pipeline writes it from the committed reference tables, and every
+    discrepancy to the last bit (the search's scores), are the pinned ones. A deliberate change of a
+    verdict or value rewrites tests/golden/ with this test's two outputs, in the commit that says why."""
+    table = pd.read_csv(ROOT / "paper" / "claims.csv", dtype=str, keep_default_na=False)
+    adapter.write_csv(claims.evaluate_claims(table, reference, CONTEXT), tmp_path / "claims.csv")
+    assert (tmp_path / "claims.csv").read_bytes() == (GOLDEN / "claims_on_reference.csv").read_bytes()
+    assert _golden_scores(scores) == (GOLDEN / "scores_on_reference.csv").read_text()
