@@ -125,7 +125,7 @@ rows = [
     ("verification against results/reference", verify_line),
 ]
 if len(changed):
-    rows.append(("verdicts differing from paper/claims.csv", ", ".join(changed["id"])))
+    rows.append(("verdicts differing from paper/claims_recorded.csv", ", ".join(changed["id"])))
 display(HTML(table(pd.DataFrame(rows, columns=["item", "value"]))))
 
 # %% [markdown]

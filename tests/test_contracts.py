@@ -1,4 +1,5 @@
 """Tests for the data contracts (aeroservo.contracts): each builder read back by its parser."""
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -100,7 +101,6 @@ def test_the_in_process_tables_are_declared_tables():
 
 
 def test_a_claim_on_an_undeclared_table_is_refused():
-    before = dict(claims.CLAIMS)
+    record = claims.CLAIMS["fig02_bff_suppressed"]
     with pytest.raises(ValueError, match="fig02_crossing'"):
-        claims._claim("test_typo", "fig02", "fig02_crossing")(lambda data, context: None)
-    assert claims.CLAIMS == before
+        dataclasses.replace(record, id="test_typo", sources=("fig02_crossing",))

@@ -21,6 +21,7 @@ from aeroservo import claims
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER_CLAIMS = ROOT / "paper" / "claims.csv"
+RECORDED_CLAIMS = ROOT / "paper" / "claims_recorded.csv"
 FIGURES_YAML = ROOT / "paper" / "figures.yaml"
 REPORT = ROOT / "results" / "report" / "report.html"
 from browser import dump_dom, require_chromium  # noqa: E402 (tests/)
@@ -39,6 +40,10 @@ def _paper_claims():
     return pd.read_csv(PAPER_CLAIMS, dtype=str, keep_default_na=False)
 
 
+def _recorded():
+    return pd.read_csv(RECORDED_CLAIMS, dtype=str, keep_default_na=False)
+
+
 def _figures():
     return yaml.safe_load(FIGURES_YAML.read_text())["figures"]
 
@@ -51,18 +56,22 @@ def _data():
 
 # --- claims -------------------------------------------------------------------------------------
 
-def test_claims_table_matches_the_registered_checks():
-    table = _paper_claims()
+def test_claims_tables_match_the_records():
+    """paper/claims.csv holds the paper's words and the ids, paper/claims_recorded.csv the project's
+    notes in prose; the records in aeroservo.claims hold the checks."""
+    table, recorded = _paper_claims(), _recorded()
     assert tuple(table.columns) == claims.CLAIM_TABLE_COLUMNS
-    assert set(table["id"]) == set(claims.CLAIMS)
-    assert set(table["verdict"]) <= set(claims.VERDICTS)
-    assert (table["explanation"].str.strip() != "").all() and (table["statement"].str.strip() != "").all()
-    result = claims.evaluate_claims(table, {}, CONTEXT)  # raises on a source_file or figure mismatch
+    assert tuple(recorded.columns) == claims.RECORDED_COLUMNS
+    assert len(table) == len(claims.CLAIMS) and set(table["id"]) == set(claims.CLAIMS)
+    assert list(recorded["id"]) == list(table["id"])
+    assert (table["statement"].str.strip() != "").all() and (table["paper_value"].str.strip() != "").all()
+    assert set(recorded["verdict"]) <= set(claims.VERDICTS) and (recorded["explanation"].str.strip() != "").all()
+    result = claims.evaluate_claims(table, {}, CONTEXT, recorded)  # raises on a figure or source_file mismatch
     assert list(result.columns) == list(claims.RESULT_COLUMNS)
 
 
 def test_without_data_every_claim_is_pending_and_names_its_files():
-    result = claims.evaluate_claims(_paper_claims(), {}, CONTEXT)
+    result = claims.evaluate_claims(_paper_claims(), {}, CONTEXT, _recorded())
     assert (result["verdict"] == "pending").all()
     for row in result.itertuples():
         assert all(table in row.evidence for table in claims.named_tables(row.source_file))
@@ -71,10 +80,21 @@ def test_without_data_every_claim_is_pending_and_names_its_files():
 def test_a_source_file_names_tables_by_their_stems():
     assert claims.named_tables("fig03_cost.csv; fig06_closed_loop_udes6.0_crossings.csv") == [
         "fig03_cost", "fig06_closed_loop_udes6.0_crossings"]
-    table = _paper_claims()
-    table.loc[0, "source_file"] = "fig02_boundaries.csv"
-    with pytest.raises(ValueError, match=f"claim {table.loc[0, 'id']}: source_file"):
-        claims.evaluate_claims(table, {}, CONTEXT)
+    recorded = _recorded()
+    recorded.loc[0, "source_file"] = "fig02_boundaries.csv"
+    with pytest.raises(ValueError, match=f"claim {recorded.loc[0, 'id']}: source_file"):
+        claims.evaluate_claims(_paper_claims(), {}, CONTEXT, recorded)
+
+
+def test_a_figure_other_than_the_records_or_a_missing_row_is_refused():
+    table, recorded = _paper_claims(), _recorded()
+    table.loc[0, "figure"] = "fig13"
+    with pytest.raises(ValueError, match=f"claim {table.loc[0, 'id']}: figure"):
+        claims.evaluate_claims(table, {}, CONTEXT, recorded)
+    with pytest.raises(ValueError, match="lacks column"):
+        claims.evaluate_claims(table.drop(columns="paper_value"), {}, CONTEXT, recorded)
+    with pytest.raises(ValueError, match="one row per id"):
+        claims.evaluate_claims(_paper_claims(), {}, CONTEXT, recorded.iloc[1:])
 
 
 def test_a_missing_history_makes_only_its_claims_pending():
@@ -83,7 +103,7 @@ def test_a_missing_history_makes_only_its_claims_pending():
     if missing:
         _require(Path(adapter.data_path(ROOT / "results", missing[0])))
     data.pop("fig07_airfoil_history")
-    result = claims.evaluate_claims(_paper_claims(), data, CONTEXT).set_index("id")
+    result = claims.evaluate_claims(_paper_claims(), data, CONTEXT, _recorded()).set_index("id")
     needs = {cid for cid, c in claims.CLAIMS.items() if "fig07_airfoil_history" in c.sources}
     assert (result.loc[sorted(needs), "verdict"] == "pending").all()
     assert (result.drop(index=sorted(needs))["verdict"] != "pending").all()
@@ -111,13 +131,13 @@ def test_a_synthetic_history_gets_the_paper_verdicts():
 
 
 def test_computed_verdicts_are_the_recorded_ones():
-    """paper/claims.csv's explanations were written for these verdicts: a change needs a look."""
+    """paper/claims_recorded.csv's explanations were written for these verdicts: a change needs a look."""
     path = ROOT / "results" / "claims.csv"
     _require(path)
     result = pd.read_csv(path, dtype=str, keep_default_na=False)
     changed = result[result["verdict"] != result["recorded_verdict"]]
-    assert changed.empty, ("verdicts differ from paper/claims.csv; update its project_value, verdict and "
-                           "explanation by hand:\n" + changed[["id", "recorded_verdict", "verdict",
+    assert changed.empty, ("verdicts differ from paper/claims_recorded.csv; update its project_value, verdict "
+                           "and explanation by hand:\n" + changed[["id", "recorded_verdict", "verdict",
                                                                "project_value"]].to_string())
 
 

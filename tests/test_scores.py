@@ -1,7 +1,10 @@
 """The claims as a score (aeroservo.claims.score_claims, claims_at, discrepancy) on the references."""
 from __future__ import annotations
 
+import dataclasses
 import math
+import re
+from collections.abc import Mapping
 from pathlib import Path
 
 import pandas as pd
@@ -16,6 +19,7 @@ from aeroservo.ridges import ridge_speed
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"
 CONTEXT = claims.claim_context(yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text()))
+RECORDED = pd.read_csv(ROOT / "paper" / "claims_recorded.csv", dtype=str, keep_default_na=False)
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +35,7 @@ def scores(reference):
 
 def test_score_gives_the_verdicts_and_values_of_evaluate_claims(reference, scores):
     table = pd.read_csv(ROOT / "paper" / "claims.csv", dtype=str, keep_default_na=False)
-    evaluated = claims.evaluate_claims(table, reference, CONTEXT).set_index("id")
+    evaluated = claims.evaluate_claims(table, reference, CONTEXT, RECORDED).set_index("id")
     got = scores.set_index("id").reindex(evaluated.index)
     assert set(scores["id"]) == set(evaluated.index)
     pd.testing.assert_series_equal(got["verdict"], evaluated["verdict"])
@@ -179,7 +183,7 @@ def test_claims_without_evidence_are_checked_but_in_no_score(reference):
     assert not unscored & set(claims.scored_claims())
     assert claims.scored_claims(["fig07_stopped_cycle_11", "fig07_final_a_e"]) == ("fig07_final_a_e",)
     table = pd.read_csv(ROOT / "paper" / "claims.csv", dtype=str, keep_default_na=False)
-    result = claims.evaluate_claims(table, reference, CONTEXT).set_index("id")
+    result = claims.evaluate_claims(table, reference, CONTEXT, RECORDED).set_index("id")
     assert set(result.index[result["no_evidence"] != ""]) == unscored
 
 
@@ -198,6 +202,67 @@ def test_claims_on_the_references_are_pinned_byte_for_byte(reference, scores, tm
     discrepancy to the last bit (the search's scores), are the pinned ones. A deliberate change of a
     verdict or value rewrites tests/golden/ with this test's two outputs, in the commit that says why."""
     table = pd.read_csv(ROOT / "paper" / "claims.csv", dtype=str, keep_default_na=False)
-    adapter.write_csv(claims.evaluate_claims(table, reference, CONTEXT), tmp_path / "claims.csv")
+    adapter.write_csv(claims.evaluate_claims(table, reference, CONTEXT, RECORDED), tmp_path / "claims.csv")
     assert (tmp_path / "claims.csv").read_bytes() == (GOLDEN / "claims_on_reference.csv").read_bytes()
     assert _golden_scores(scores) == (GOLDEN / "scores_on_reference.csv").read_text()
+
+
+# --- the claims as records ----------------------------------------------------------------------
+
+
+def _numbers(value):
+    if isinstance(value, Mapping):
+        return [x for v in value.values() for x in _numbers(v)]
+    if isinstance(value, (tuple, list)):
+        return [x for v in value for x in _numbers(v)]
+    return [value] if isinstance(value, (int, float)) and not isinstance(value, bool) else []
+
+
+#: A number the paper states in other words.
+IN_OTHER_WORDS = {("fig07_final_udes", 0.0): "virtually where it started"}  # the change of U_des
+
+
+def test_each_paper_number_of_a_record_is_in_the_papers_words():
+    """A record's ``paper`` numbers are the ones paper/claims.csv states in words (the number is
+    written once in code; a change to one side alone fails here)."""
+    table = pd.read_csv(ROOT / "paper" / "claims.csv", dtype=str, keep_default_na=False).set_index("id")
+    for claim_id, claim in claims.CLAIMS.items():
+        words = table.loc[claim_id, "statement"] + " " + table.loc[claim_id, "paper_value"]
+        for number in _numbers(claim.paper):
+            said = IN_OTHER_WORDS.get((claim_id, number))
+            assert (said in words if said else re.search(rf"(?<![\d.]){re.escape(f'{number:g}')}(?![\d])", words)), (
+                claim_id, number, words)
+
+
+@pytest.mark.parametrize("claim_id, change, verdict", [
+    ("fig07_final_a_e", {}, "qualitatively"),                        # -0.223: 0.034 from -0.189
+    ("fig07_final_a_e", {"reproduced": 0.04}, "reproduced"),         # a wider band
+    ("fig07_final_a_e", {"paper": -0.22}, "reproduced"),             # another paper value
+    ("fig07_final_a_e", {"qualitative": claims.Band(-0.2)}, "not"),  # a narrower qualitative band
+    ("fig13_final_flutter_7_04", {"reproduced": 0.2}, "reproduced"),  # 7.18 against 7.04
+    ("fig13_final_flutter_7_04", {"qualitative": 0.1}, "not"),
+    ("fig07_stopped_cycle_11", {"paper": 12}, "qualitatively"),
+    ("fig03_peak_elastic", {"reproduced": {"a_e": 0.01, "U_des": 0.3, "x median": 3}}, "qualitatively"),
+    ("fig04_zeros_cluster_flutter", {"reproduced": 0.05}, "qualitatively"),
+    ("fig05_udes55_low", {"reproduced": 0.5}, "qualitatively"),
+    ("fig12_modified_structure", {"paper": {"x_bar": 5.0, "a_e": -0.36}}, "reproduced"),
+])
+def test_the_verdict_follows_the_records_numbers(reference, claim_id, change, verdict):
+    claim = dataclasses.replace(claims.CLAIMS[claim_id], **change)
+    data = {name: reference[name] for name in claim.sources}
+    assert claim.check(data, CONTEXT).verdict == verdict
+
+
+def test_generic_verdicts():
+    record = dataclasses.replace(claims.CLAIMS["fig07_final_a_e"], paper=1.0, reproduced=0.1, qualitative=0.5)
+    reading = lambda value: claims.Reading(value, "v", "e")  # noqa: E731
+    assert [claims.near(record, reading(v)).verdict for v in (1.05, 1.3, 2.0, None)] == [
+        "reproduced", "qualitatively", "not", "not"]
+    assert claims.near(record, reading(1.3)).discrepancy == claims.discrepancy("qualitatively", abs(1.3 - 1.0) / 0.1)
+    cycle = dataclasses.replace(record, paper=7, step=1, qualitative=claims.Band(0))
+    assert [claims.near(cycle, reading(c)).verdict for c in (7, 9, 0)] == ["reproduced", "qualitatively", "not"]
+    assert claims.near(cycle, reading(9)).discrepancy == claims.discrepancy("qualitatively", 2)
+    two = dataclasses.replace(record, qualitative=1)
+    assert [claims.parts(two, reading(p)).verdict for p in ((True, True), (True, False), (False, False))] == [
+        "reproduced", "qualitatively", "not"]
+    assert claims.parts(dataclasses.replace(two, qualitative=None), reading((True, False))).verdict == "not"

@@ -33,6 +33,7 @@ rule claims:
     input:
         script_inputs("claims"),
         table="paper/claims.csv",
+        recorded="paper/claims_recorded.csv",
         data=list(CLAIM_TABLES.values()),
     output:
         "results/claims.csv",
