@@ -2,18 +2,14 @@
 # This file reads the configuration strictly and includes the pipeline's stages; the one rule here
 # is the default target, because Snakemake ignores a default target defined in an included
 # file (snakemake/snakemake#2773). Its inputs are listed in workflow/rules/targets.smk.
-import gc
 import os
-import sys
 
 from snakemake.utils import min_version
 
+from aeroservo.workflow import freeze_heap
+from aeroservo.workflow.config_checks import ConfigError, load_yaml
+
 min_version("9.0")
-# Snakemake's objects live as long as the run: frozen, no garbage collection traverses them
-# again (a dry run: 2.1-2.4 s -> 1.7-1.9 s)
-gc.freeze()
-sys.path.insert(0, f"{workflow.basedir}/workflow/scripts")
-from config_checks import ConfigError, load_yaml  # noqa: E402
 
 CONFIG_FILE = "workflow/config/config.yaml"
 # Snakemake's own reader takes a duplicate key silently and names no line: read every config
@@ -54,3 +50,5 @@ include: "workflow/rules/answer.smk"
 # Before any job (a dry run too): the CPU-time estimate, printed when it is above
 # cost_model.report_above_minutes (common.smk)
 report_cpu_estimate(ASSUMPTION_VARIANT_JOBS)
+# The rules, jobs and configuration read above live as long as the run (aeroservo.workflow)
+freeze_heap()

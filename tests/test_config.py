@@ -18,7 +18,7 @@ from aeroservo.control import cost_grid, lqr_design
 from aeroservo.models import Aircraft
 from aeroservo.tailoring import validate_settings
 from aeroservo.contracts import udes_label
-from config_checks import ConfigError, config_errors, grid_override_errors, load_yaml
+from aeroservo.workflow.config_checks import ConfigError, config_errors, grid_override_errors, load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = "workflow/config/config.yaml"

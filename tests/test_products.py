@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo import claims, evaluation, products
 from aeroservo.verify import compare_table, report_passed, validate_tolerances
 

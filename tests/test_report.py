@@ -16,7 +16,7 @@ import pandas as pd
 import pytest
 import yaml
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo import claims
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -8,7 +8,7 @@ import pandas as pd
 import yaml
 import pytest
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo import claims
 from aeroservo.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
 from aeroservo.ridges import ridge_speed

@@ -16,8 +16,11 @@ ROOT = Path(__file__).resolve().parents[1]
 STUB = f"""
 import os, sys
 from pathlib import Path
-sys.path.insert(0, {str(ROOT / "workflow" / "scripts")!r})  # as the Snakefile does
+from aeroservo.workflow import job as _job
 ENV = os.path.abspath("env.yaml")
+JOB = _job.JOB
+def job_params(rule, **params): return _job.job_params(rule, _job.to_json(config, "config"), **params)
+def workflow_modules(*names): return []
 PRIORITY_REPORT = 0
 DATA_TARGETS = sorted(str(p) for p in Path("results/data").rglob("*.csv"))
 def src(*names): return []
@@ -37,13 +40,14 @@ def tree(tmp_path: Path) -> Path:
     tolerance_table().to_csv(tmp_path / "results" / "reference" / "tolerances.csv", index=False)
     (tmp_path / "Snakefile").write_text(STUB)
     (tmp_path / "env.yaml").write_text("channels: []\n")
+    (tmp_path / "workflow").mkdir()
+    (tmp_path / "workflow" / "scripts").symlink_to(ROOT / "workflow" / "scripts")  # the rules' job_script
     return tmp_path
 
 
 def snakemake(tree: Path, *args: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     return subprocess.run([sys.executable, "-m", "snakemake", "-j1", *args, "--config", "mu=40"], cwd=tree,
-                          capture_output=True, text=True, timeout=300, env=env)
+                          capture_output=True, text=True, timeout=300)
 
 
 def test_a_failing_verify_ends_with_its_summary_and_one_hint_not_a_traceback(tree):

@@ -127,27 +127,6 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
         os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # restored as it was: nothing to rerun
 
 
-PENDING_TIMERS = """
-import sys, threading
-from snakemake.cli import main
-try:
-    main(sys.argv[1:])
-except SystemExit as stop:
-    code = stop.code
-pending = [t for t in threading.enumerate() if isinstance(t, threading.Timer) and not t.finished.is_set()]
-print(f"exit {code}, pending timers {len(pending)}")
-"""
-
-
-def test_a_finished_run_leaves_no_timer_for_the_exit_to_wait_for(built_project):
-    """Snakemake's job-rate limiter re-wakes its scheduler by a one-second timer after each round; the
-    last one would hold the interpreter's exit (common.smk, ``exit_promptly``)."""
-    run = [sys.executable, "-c", PENDING_TIMERS, "-j1", "--forcerun", "claims", "--allowed-rules", "claims",
-           "results/claims.csv", "--quiet"]
-    done = subprocess.run(run, cwd=built_project, capture_output=True, text=True)
-    assert done.stdout.strip().endswith("exit 0, pending timers 0"), done.stdout + done.stderr[-2000:]
-
-
 RULEGRAPH = "results/dag/rulegraph.png"
 
 

@@ -16,7 +16,7 @@ format is spelled once:
   :func:`closed_loop_table_id`, the design-speed label :func:`udes_label`);
   ``workflow/rules/targets.smk`` takes its list of data files from there and the claims
   registry refuses a source not in it (:func:`check_table_id`). Which file holds a table is the
-  workflow's business (``workflow/scripts/adapter.py``, ``data_path``), not this package's.
+  workflow's business (``aeroservo.workflow.adapter.data_path``), not this package's.
 """
 from __future__ import annotations
 

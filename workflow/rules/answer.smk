@@ -11,9 +11,10 @@ rule answer_airfoil:
     """Fig. 6's boundaries of the default and the best supported candidate, Fig. 7's history of each supported one."""
     input:
         code=script_inputs("answer"),
-        io="workflow/scripts/search_io.py",
+        io=workflow_modules("search_io"),
         supported=SUPPORTED_REFERENCE,
         summary=SEARCH_SUMMARY_REFERENCE,
+        job_script="workflow/scripts/answer_tables.py",
     output:
         **{fig: ANSWER_DATA[fig] for fig in ANSWER_RUN_TABLES["airfoil"]},
     log:
@@ -25,19 +26,23 @@ rule answer_airfoil:
     conda:
         ENV
     params:
-        run="airfoil",
-        config=config,
-    script:
-        "../scripts/answer_tables.py"
+        **job_params(
+            "answer_airfoil",
+            run="airfoil",
+            config=config,
+        ),
+    shell:
+        JOB
 
 
 rule answer_aircraft:
     """Fig. 10's history of each supported candidate, Fig. 13's root loci of the default and the best."""
     input:
         code=script_inputs("answer"),
-        io="workflow/scripts/search_io.py",
+        io=workflow_modules("search_io"),
         supported=SUPPORTED_REFERENCE,
         summary=SEARCH_SUMMARY_REFERENCE,
+        job_script="workflow/scripts/answer_tables.py",
     output:
         **{fig: ANSWER_DATA[fig] for fig in ANSWER_RUN_TABLES["aircraft"]},
     log:
@@ -49,10 +54,13 @@ rule answer_aircraft:
     conda:
         ENV
     params:
-        run="aircraft",
-        config=config,
-    script:
-        "../scripts/answer_tables.py"
+        **job_params(
+            "answer_aircraft",
+            run="aircraft",
+            config=config,
+        ),
+    shell:
+        JOB
 
 
 rule answer_figures:
@@ -62,6 +70,7 @@ rule answer_figures:
         code=script_inputs("plots", "supported"),
         supported=SUPPORTED_REFERENCE,
         summary=SEARCH_SUMMARY_REFERENCE,
+        job_script="workflow/scripts/answer_figures.py",
     output:
         **{
             key: (
@@ -84,12 +93,15 @@ rule answer_figures:
     conda:
         ENV
     params:
-        U_max=config["open_loop"]["airfoil"]["U_max"],
-        time_scale=config["airfoil"]["omega_h"],
-        parameters={
-            run: config["tailoring"][run]["settings"]["parameters"]
-            for run in ("airfoil", "aircraft")
-        },
-        U_des=config["closed_loop"]["U_des"][0],
-    script:
-        "../scripts/answer_figures.py"
+        **job_params(
+            "answer_figures",
+            U_max=config["open_loop"]["airfoil"]["U_max"],
+            time_scale=config["airfoil"]["omega_h"],
+            parameters={
+                run: config["tailoring"][run]["settings"]["parameters"]
+                for run in ("airfoil", "aircraft")
+            },
+            U_des=config["closed_loop"]["U_des"][0],
+        ),
+    shell:
+        JOB

@@ -16,6 +16,7 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
             f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}"
         input:
             script_inputs("sweeps", "cases"),
+            job_script="workflow/scripts/assumption_variants.py",
         output:
             [path for path, _ in _share],
         log:
@@ -28,10 +29,13 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
         conda:
             ENV
         params:
-            # one entry per output file, in the same order
-            variants=[variant for _, variant in _share],
-        script:
-            "../scripts/assumption_variants.py"
+            **job_params(
+                f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}",
+                # one entry per output file, in the same order
+                variants=[variant for _, variant in _share],
+            ),
+        shell:
+            JOB
 
 
 rule assumption_sweep:
@@ -40,6 +44,7 @@ rule assumption_sweep:
     input:
         script_inputs("sweeps", "plots"),
         variants=variant_files(),
+        job_script="workflow/scripts/assumption_sweep.py",
     output:
         table="results/data/assumption_sweep.csv",
         png=report(
@@ -56,5 +61,7 @@ rule assumption_sweep:
     priority: PRIORITY_REPORT
     conda:
         ENV
-    script:
-        "../scripts/assumption_sweep.py"
+    params:
+        **job_params("assumption_sweep"),
+    shell:
+        JOB

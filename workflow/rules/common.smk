@@ -3,87 +3,26 @@
 import ast
 import functools
 import os
-import shlex
 import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 ROOT = Path(workflow.basedir)
 SRC_PACKAGE = ROOT / "src" / "aeroservo"
-SCRIPTS = ROOT / "workflow" / "scripts"
 
-# Jobs import aeroservo from src/ and the adapters' shared helpers from workflow/scripts/.
+# Jobs import aeroservo as installed (README, "Set up and rebuild every figure"); they run their
+# adapter script through `shell:` (aeroservo.workflow.job, which says why).
 os.environ.update(
-    PYTHONPATH=os.pathsep.join(
-        filter(None, [str(ROOT / "src"), str(SCRIPTS), os.environ.get("PYTHONPATH")])
-    ),
     # one BLAS thread per job: the matrices are small and jobs run in parallel (-j2)
     OMP_NUM_THREADS="1",
     OPENBLAS_NUM_THREADS="1",
     MKL_NUM_THREADS="1",
     MPLBACKEND="Agg",
 )
-sys.path.insert(0, str(ROOT / "src"))
 
+from aeroservo.workflow import job as _job  # noqa: E402
 
-def quote_script_interpreter():
-    """Let ``script:`` jobs run when the interpreter's path needs shell quoting (a clone or venv
-    whose path has a space): Snakemake 9 runs ``{py_exec} {fname:q}``, the interpreter unquoted,
-    and every job fails with "exit status 127" (snakemake/snakemake#2645). The runner's command
-    is wrapped to quote it; if Snakemake's runner is not the one known here, stop, saying why.
-    """
-    import inspect
-
-    from snakemake.script import PythonScript
-
-    if shlex.quote(sys.executable) == sys.executable:
-        return
-    source = inspect.getsource(PythonScript.execute_script)
-    if "{py_exec:q}" in source:
-        return  # fixed upstream
-    if '"{py_exec} {fname:q}"' not in source:
-        raise WorkflowError(
-            f"the Python interpreter's path {sys.executable!r} needs shell quoting (a space?), and "
-            "this Snakemake version's script runner is not one this workflow knows how to quote "
-            "(snakemake/snakemake#2645); use a clone and venv whose paths have no spaces"
-        )
-    run = PythonScript._execute_cmd
-
-    def run_quoted(self, cmd, **kwargs):
-        if "py_exec" in kwargs:
-            kwargs["py_exec"] = shlex.quote(kwargs["py_exec"])
-        return run(self, cmd, **kwargs)
-
-    PythonScript._execute_cmd = run_quoted
-
-
-quote_script_interpreter()
-
-
-def exit_promptly():
-    """Let Snakemake exit as soon as the workflow has ended (success or error).
-
-    After every scheduling round its job-rate limiter (`--max-jobs-per-timespan`, 100/1s by
-    default) wakes the scheduler again through a one-second ``threading.Timer``; the last one
-    outlives the workflow, and the interpreter waits for it at exit: up to 1 s added to every
-    build, verify and test run. No job is left for a timer to wake, so they are cancelled. And
-    nothing needs collecting: frozen, the objects skip the interpreter's final garbage collections.
-    """
-    import gc
-    import threading
-
-    for thread in threading.enumerate():
-        if isinstance(thread, threading.Timer):
-            thread.cancel()
-    gc.freeze()
-
-
-onsuccess:
-    exit_promptly()
-
-
-onerror:
-    exit_promptly()
+JOB = _job.JOB  # the shell command of every rule that runs an adapter script
 
 
 from aeroservo.cases import (
@@ -100,12 +39,12 @@ from aeroservo.products import COST_GRID_FIGURES  # noqa: E402
 from aeroservo.claims import claim_context  # noqa: E402
 from aeroservo.contracts import udes_label  # noqa: E402
 from aeroservo.costs import build_cpu_estimate  # noqa: E402
-from adapter import data_path  # noqa: E402 (workflow/scripts: a table id's file)
-from config_checks import (
+from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)
+from aeroservo.workflow.config_checks import (
     ConfigError,
     check_config,
     load_yaml,
-)  # noqa: E402 (workflow/scripts)
+)  # noqa: E402
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 STUDY_SCHEMA = ROOT / "workflow" / "schemas" / "study.schema.yaml"
@@ -258,6 +197,15 @@ def load_studies():
 
 
 STUDIES = load_studies()
+# The run's configuration as every job gets it (aeroservo.workflow.job): validated above.
+JOB_CONFIG = _job.to_json(config, "the configuration")
+
+
+def job_params(rule, **params):
+    """The ``params:`` of rule ``rule``, which runs its adapter script (workflow/scripts) through
+    ``shell: JOB``: ``params`` (values or functions of the wildcards), read by the script as
+    ``snakemake.params``, and the job's own (aeroservo.workflow.job.job_params)."""
+    return _job.job_params(rule, JOB_CONFIG, **params)
 
 
 def load_assumption_variants():
@@ -364,9 +312,16 @@ def src(*names):
     return sorted(str((SRC_PACKAGE / f"{m}.py").relative_to(ROOT)) for m in seen)
 
 
+def workflow_modules(*names):
+    """The files of the modules ``names`` of aeroservo.workflow (the pipeline's plumbing), with
+    the package's ``__init__.py``: rule inputs, as src() gives the science modules'."""
+    package = SRC_PACKAGE.relative_to(ROOT) / "workflow"
+    return [str(package / f"{name}.py") for name in ("__init__", *names)]
+
+
 def script_inputs(*names):
     """src modules plus the adapters' shared helper module."""
-    return src(*names) + ["workflow/scripts/adapter.py"]
+    return src(*names) + workflow_modules("adapter", "job")
 
 
 # Cost-grid figures and the model whose grid they show.

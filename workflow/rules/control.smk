@@ -12,6 +12,7 @@ rule cost_grid_chunk:
     """One chunk of shear-centre rows of a cost grid; chunks run as separate jobs."""
     input:
         script_inputs("products"),
+        job_script="workflow/scripts/cost_grid_chunk.py",
     output:
         "{root}/chunks/{fig}_cost_chunk{chunk}of{n}.csv",
     log:
@@ -23,14 +24,17 @@ rule cost_grid_chunk:
     # the study's own control.workers (Snakemake caps it at --cores; SLURM gets it as CPUs per task)
     threads: cfg("control", "workers")
     params:
-        grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
-        model=lambda w: COST_GRID_MODEL[w.fig],
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-        control=cfg("control"),
-    script:
-        "../scripts/cost_grid_chunk.py"
+        **job_params(
+            "cost_grid_chunk",
+            grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
+            model=lambda w: COST_GRID_MODEL[w.fig],
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+            control=cfg("control"),
+        ),
+    shell:
+        JOB
 
 
 rule cost_grid:
@@ -40,6 +44,7 @@ rule cost_grid:
     input:
         script_inputs("products"),
         chunks=cost_grid_chunks,
+        job_script="workflow/scripts/cost_grid_gather.py",
     output:
         cost="{root}/data/{fig}_cost.csv",
         boundaries="{root}/data/{fig}_open_loop_boundaries.csv",
@@ -52,20 +57,24 @@ rule cost_grid:
         ENV
     threads: cost_grid_threads
     params:
-        grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
-        model=lambda w: COST_GRID_MODEL[w.fig],
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-        control=cfg("control"),
-        sweep_points=cfg("stability", "sweep_points"),
-    script:
-        "../scripts/cost_grid_gather.py"
+        **job_params(
+            "cost_grid",
+            grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
+            model=lambda w: COST_GRID_MODEL[w.fig],
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+            control=cfg("control"),
+            sweep_points=cfg("stability", "sweep_points"),
+        ),
+    shell:
+        JOB
 
 
 rule aircraft_pole_zero:
     input:
         script_inputs("products"),
+        job_script="workflow/scripts/pole_zero.py",
     output:
         "{root}/data/fig04_poles_zeros.csv",
     log:
@@ -76,18 +85,22 @@ rule aircraft_pole_zero:
     conda:
         ENV
     params:
-        grid=cfg("pole_zero", "aircraft"),
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-    script:
-        "../scripts/pole_zero.py"
+        **job_params(
+            "aircraft_pole_zero",
+            grid=cfg("pole_zero", "aircraft"),
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+        ),
+    shell:
+        JOB
 
 
 rule airfoil_pole_zero:
     input:
         script_inputs("products"),
         history="{root}/data/fig07_airfoil_history.csv",
+        job_script="workflow/scripts/pole_zero.py",
     output:
         "{root}/data/fig08_poles_zeros.csv",
     log:
@@ -98,16 +111,20 @@ rule airfoil_pole_zero:
     conda:
         ENV
     params:
-        grid=cfg("pole_zero", "airfoil"),
-        airfoil=cfg("airfoil"),
-        assumptions=cfg("assumptions"),
-    script:
-        "../scripts/pole_zero.py"
+        **job_params(
+            "airfoil_pole_zero",
+            grid=cfg("pole_zero", "airfoil"),
+            airfoil=cfg("airfoil"),
+            assumptions=cfg("assumptions"),
+        ),
+    shell:
+        JOB
 
 
 rule lqr_weighting_study:
     input:
         script_inputs("sweeps", "cases"),
+        job_script="workflow/scripts/lqr_weighting_study.py",
     output:
         "{root}/data/lqr_weighting_study.csv",
     log:
@@ -118,11 +135,14 @@ rule lqr_weighting_study:
     conda:
         ENV
     params:
-        study=cfg("weighting_study"),
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-        control=cfg("control"),
-        stability=cfg("stability"),
-    script:
-        "../scripts/lqr_weighting_study.py"
+        **job_params(
+            "lqr_weighting_study",
+            study=cfg("weighting_study"),
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+            control=cfg("control"),
+            stability=cfg("stability"),
+        ),
+    shell:
+        JOB

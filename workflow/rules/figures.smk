@@ -8,6 +8,7 @@
 rule fig01:
     input:
         script_inputs("schematic", "cases"),
+        job_script="workflow/scripts/fig01_schematic.py",
     output:
         png=in_report(figure("fig01")["png"]),
         pdf=figure("fig01")["pdf"],
@@ -20,12 +21,15 @@ rule fig01:
     conda:
         ENV
     params:
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-        tail_ratio=cfg("schematic", "tail_ratio"),
-    script:
-        "../scripts/fig01_schematic.py"
+        **job_params(
+            "fig01",
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+            tail_ratio=cfg("schematic", "tail_ratio"),
+        ),
+    shell:
+        JOB
 
 
 # figure -> (drawing function in workflow/scripts/figures.py, its data files, its params); each
@@ -162,6 +166,7 @@ for _root, _study in STUDIES.items():
         input:
             script_inputs("plots"),
             sorted({path for job in _drawn.values() for path in job["data"].values()}),
+            job_script="workflow/scripts/figures.py",
         output:
             [
                 in_report(path, _root) if path.endswith(".png") else path
@@ -183,7 +188,10 @@ for _root, _study in STUDIES.items():
         conda:
             ENV
         params:
-            figures=_drawn,
-            copies=_copies,
-        script:
-            "../scripts/figures.py"
+            **job_params(
+                f"figures_{_study['name']}",
+                figures=_drawn,
+                copies=_copies,
+            ),
+        shell:
+            JOB

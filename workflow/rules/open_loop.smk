@@ -6,6 +6,7 @@
 rule aircraft_open_loop_boundaries:
     input:
         script_inputs("products"),
+        job_script="workflow/scripts/open_loop_boundaries.py",
     output:
         crossings="{root}/data/fig02_crossings.csv",
         boundaries="{root}/data/fig02_boundaries.csv",
@@ -18,13 +19,16 @@ rule aircraft_open_loop_boundaries:
     conda:
         ENV
     params:
-        grid=cfg("open_loop", "aircraft"),
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-        sweep_points=cfg("stability", "sweep_points"),
-    script:
-        "../scripts/open_loop_boundaries.py"
+        **job_params(
+            "aircraft_open_loop_boundaries",
+            grid=cfg("open_loop", "aircraft"),
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+            sweep_points=cfg("stability", "sweep_points"),
+        ),
+    shell:
+        JOB
 
 
 # The airfoil's Fig. 6 tables in one job per study that draws Fig. 6: the open-loop boundaries, the
@@ -42,6 +46,7 @@ for _root, _study in STUDIES.items():
             f"airfoil_boundaries_{_study['name']}"
         input:
             script_inputs("products", "flutter", "cases"),
+            job_script="workflow/scripts/airfoil_boundaries.py",
         output:
             open_crossings=f"{_root}/data/fig06_open_loop_crossings.csv",
             open_boundaries=f"{_root}/data/fig06_open_loop_boundaries.csv",
@@ -59,13 +64,16 @@ for _root, _study in STUDIES.items():
         conda:
             ENV
         params:
-            open_grid=_config["open_loop"]["airfoil"],
-            closed_grid=_config["closed_loop"],
-            # the design speeds as their file names carry them, in the order of `closed`
-            U_des=[float(udes) for udes in _udes],
-            airfoil=_config["airfoil"],
-            assumptions=_config["assumptions"],
-            control=_config["control"],
-            sweep_points=_config["stability"]["sweep_points"],
-        script:
-            "../scripts/airfoil_boundaries.py"
+            **job_params(
+                f"airfoil_boundaries_{_study['name']}",
+                open_grid=_config["open_loop"]["airfoil"],
+                closed_grid=_config["closed_loop"],
+                # the design speeds as their file names carry them, in the order of `closed`
+                U_des=[float(udes) for udes in _udes],
+                airfoil=_config["airfoil"],
+                assumptions=_config["assumptions"],
+                control=_config["control"],
+                sweep_points=_config["stability"]["sweep_points"],
+            ),
+        shell:
+            JOB

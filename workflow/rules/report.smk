@@ -2,13 +2,12 @@
 # paper/report.py executed into one self-contained HTML page (results/report/report.html). Also
 # Snakemake's own report (`snakemake --report report.zip`): its front page, and the captions of
 # the figures marked for it (in_report, common.smk).
-sys.path.insert(0, str(SCRIPTS))
 
 
 report: "../report/workflow.rst"
 
 
-from adapter import git_state  # noqa: E402
+from aeroservo.workflow.adapter import git_state  # noqa: E402
 from aeroservo.claims import source_tables as claim_source_tables  # noqa: E402
 
 # The claims' tables by id, and their files. A claim whose table the DAG does not make (yet) is
@@ -34,6 +33,7 @@ rule claims:
         script_inputs("claims"),
         table="paper/claims.csv",
         data=list(CLAIM_TABLES.values()),
+        job_script="workflow/scripts/evaluate_claims.py",
     output:
         "results/claims.csv",
     log:
@@ -44,10 +44,13 @@ rule claims:
     conda:
         ENV
     params:
-        context=claim_context(config),
-        tables=CLAIM_TABLES,
-    script:
-        "../scripts/evaluate_claims.py"
+        **job_params(
+            "claims",
+            context=claim_context(config),
+            tables=CLAIM_TABLES,
+        ),
+    shell:
+        JOB
 
 
 rule rulegraph:
@@ -62,6 +65,7 @@ rule rulegraph:
         # the config (e.g. cost_grid chunks) and each study add rules: a change to either redraws the graph
         CONFIG_FILE,
         [str(p.relative_to(ROOT)) for p in study_files()],
+        job_script="workflow/scripts/rulegraph.py",
     output:
         edges="results/dag/rulegraph.csv",
         png=report(
@@ -79,8 +83,10 @@ rule rulegraph:
     priority: PRIORITY_FIGURE_INPUTS
     conda:
         ENV
-    script:
-        "../scripts/rulegraph.py"
+    params:
+        **job_params("rulegraph"),
+    shell:
+        JOB
 
 
 rule report:
@@ -108,6 +114,7 @@ rule report:
         studies=[study["file"] for study in REPORT_STUDIES],
         study_images=[path for study in REPORT_STUDIES for path in study["figures"]],
         rulegraph=rules.rulegraph.output.png,
+        job_script="workflow/scripts/render_report.py",
     output:
         report(
             REPORT,
@@ -123,12 +130,15 @@ rule report:
     conda:
         ENV
     params:
-        # the report states the commit it was built from, so a new commit rebuilds it
-        commit=git_state(ROOT)["commit"],
-        config=config,
-        studies=REPORT_STUDIES,
-    script:
-        "../scripts/render_report.py"
+        **job_params(
+            "report",
+            # the report states the commit it was built from, so a new commit rebuilds it
+            commit=git_state(ROOT)["commit"],
+            config=config,
+            studies=REPORT_STUDIES,
+        ),
+    shell:
+        JOB
 
 
 rule report_captions:
@@ -136,6 +146,7 @@ rule report_captions:
     input:
         script_inputs("reporting"),
         figures="paper/figures.yaml",
+        job_script="workflow/scripts/report_captions.py",
     output:
         list(FIGURE_CAPTIONS),
     log:
@@ -145,6 +156,9 @@ rule report_captions:
     conda:
         ENV
     params:
-        captions=FIGURE_CAPTIONS,
-    script:
-        "../scripts/report_captions.py"
+        **job_params(
+            "report_captions",
+            captions=FIGURE_CAPTIONS,
+        ),
+    shell:
+        JOB

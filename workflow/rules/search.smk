@@ -24,6 +24,7 @@ rule search_candidates:
     """The candidates one stage evaluates."""
     input:
         code=search_src(),
+        job_script="workflow/scripts/search_candidates.py",
     output:
         f"{SEARCH}/{{stage}}_candidates.csv",
     log:
@@ -33,9 +34,12 @@ rule search_candidates:
     conda:
         ENV
     params:
-        config=search_base(["seed", "candidates", "second_seed", "dimensions"]),
-    script:
-        "../scripts/search_candidates.py"
+        **job_params(
+            "search_candidates",
+            config=search_base(["seed", "candidates", "second_seed", "dimensions"]),
+        ),
+    shell:
+        JOB
 
 
 rule search_chunk:
@@ -43,6 +47,7 @@ rule search_chunk:
     input:
         code=search_src(),
         candidates=f"{SEARCH}/{{stage}}_candidates.csv",
+        job_script="workflow/scripts/search_chunk.py",
     output:
         f"{SEARCH}/chunks/{{stage}}_{{i}}of{{n}}.csv",
     log:
@@ -55,9 +60,12 @@ rule search_chunk:
     resources:
         runtime=60,
     params:
-        config=search_base(["dimensions", "grids", "evaluator"]),
-    script:
-        "../scripts/search_chunk.py"
+        **job_params(
+            "search_chunk",
+            config=search_base(["dimensions", "grids", "evaluator"]),
+        ),
+    shell:
+        JOB
 
 
 rule search_gather:
@@ -65,6 +73,7 @@ rule search_gather:
     input:
         code=script_inputs(),
         chunks=search_chunks,
+        job_script="workflow/scripts/search_gather.py",
     output:
         f"{SEARCH}/{{stage}}.csv",
     log:
@@ -73,8 +82,10 @@ rule search_gather:
         "results/search/benchmarks/search_gather_{stage}.tsv"
     conda:
         ENV
-    script:
-        "../scripts/search_gather.py"
+    params:
+        **job_params("search_gather"),
+    shell:
+        JOB
 
 
 rule search_outputs:
@@ -83,6 +94,7 @@ rule search_outputs:
         code=search_src(),
         candidates=[f"{SEARCH}/{stage}_candidates.csv" for stage in STAGES],
         claims=[f"{SEARCH}/{stage}.csv" for stage in STAGES],
+        job_script="workflow/scripts/search_outputs.py",
     output:
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
@@ -93,18 +105,22 @@ rule search_outputs:
     conda:
         ENV
     params:
-        config=search_base(list(SEARCH_SECTION)),
-    script:
-        "../scripts/search_outputs.py"
+        **job_params(
+            "search_outputs",
+            config=search_base(list(SEARCH_SECTION)),
+        ),
+    shell:
+        JOB
 
 
 rule search_supported:
     """The supported set: the candidates the evidence cannot tell apart from the best (paper/model.md §20)."""
     input:
         code=script_inputs("supported"),
-        io="workflow/scripts/search_io.py",
+        io=workflow_modules("search_io"),
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
+        job_script="workflow/scripts/search_supported.py",
     output:
         f"{SEARCH}/supported.csv",
     log:
@@ -114,9 +130,12 @@ rule search_supported:
     conda:
         ENV
     params:
-        config=search_base(["dimensions", "validation"]),
-    script:
-        "../scripts/search_supported.py"
+        **job_params(
+            "search_supported",
+            config=search_base(["dimensions", "validation"]),
+        ),
+    shell:
+        JOB
 
 
 rule search_figures:
@@ -125,6 +144,7 @@ rule search_figures:
         code=script_inputs("search_plots"),
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
+        job_script="workflow/scripts/search_figures.py",
     output:
         **{
             f"{name}_{ext}": f"{SEARCH}/figures/{name}.{ext}"
@@ -138,9 +158,12 @@ rule search_figures:
     conda:
         ENV
     params:
-        config=search_base(["dimensions", "discrepancy_cap"]),
-    script:
-        "../scripts/search_figures.py"
+        **job_params(
+            "search_figures",
+            config=search_base(["dimensions", "discrepancy_cap"]),
+        ),
+    shell:
+        JOB
 
 
 rule reconstruction_search:

@@ -8,7 +8,7 @@ from aeroservo.search import (
     resolve_evaluator,
     validate_search,
 )  # noqa: E402
-from config_checks import grid_override_errors  # noqa: E402 (workflow/scripts)
+from aeroservo.workflow.config_checks import grid_override_errors  # noqa: E402
 
 SEARCH = "results/search"
 SEARCH_SECTION = config["reconstruction_search"]

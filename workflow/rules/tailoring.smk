@@ -7,6 +7,7 @@ rule airfoil_tailoring:
     """The airfoil's run (Fig. 7) and the root loci of its initial and final designs (Fig. 9)."""
     input:
         script_inputs("evaluation", "products"),
+        job_script="workflow/scripts/tailoring_run.py",
     output:
         history="{root}/data/fig07_airfoil_history.csv",
         root_locus="{root}/data/fig09_root_locus.csv",
@@ -18,14 +19,17 @@ rule airfoil_tailoring:
     conda:
         ENV
     params:
-        run=cfg("tailoring", "airfoil"),
-        U=cfg("tailoring", "root_locus", "airfoil_U"),
-        airfoil=cfg("airfoil"),
-        assumptions=cfg("assumptions"),
-        control=cfg("control"),
-        stability=cfg("stability"),
-    script:
-        "../scripts/tailoring_run.py"
+        **job_params(
+            "airfoil_tailoring",
+            run=cfg("tailoring", "airfoil"),
+            U=cfg("tailoring", "root_locus", "airfoil_U"),
+            airfoil=cfg("airfoil"),
+            assumptions=cfg("assumptions"),
+            control=cfg("control"),
+            stability=cfg("stability"),
+        ),
+    shell:
+        JOB
 
 
 rule aircraft_tailoring:
@@ -33,6 +37,7 @@ rule aircraft_tailoring:
     and the root loci of its initial and final designs (Fig. 13)."""
     input:
         script_inputs("evaluation", "products"),
+        job_script="workflow/scripts/tailoring_run.py",
     output:
         history="{root}/data/fig10_aircraft_history.csv",
         poles_zeros="{root}/data/fig12_poles_zeros.csv",
@@ -45,13 +50,16 @@ rule aircraft_tailoring:
     conda:
         ENV
     params:
-        run=cfg("tailoring", "aircraft"),
-        U=cfg("tailoring", "root_locus", "aircraft_U"),
-        grid=cfg("tailoring", "pole_zero_aircraft"),
-        airfoil=cfg("airfoil"),
-        aircraft=cfg("aircraft"),
-        assumptions=cfg("assumptions"),
-        control=cfg("control"),
-        stability=cfg("stability"),
-    script:
-        "../scripts/tailoring_run.py"
+        **job_params(
+            "aircraft_tailoring",
+            run=cfg("tailoring", "aircraft"),
+            U=cfg("tailoring", "root_locus", "aircraft_U"),
+            grid=cfg("tailoring", "pole_zero_aircraft"),
+            airfoil=cfg("airfoil"),
+            aircraft=cfg("aircraft"),
+            assumptions=cfg("assumptions"),
+            control=cfg("control"),
+            stability=cfg("stability"),
+        ),
+    shell:
+        JOB

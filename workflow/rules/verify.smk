@@ -29,7 +29,7 @@ VERIFY_VERDICTS = (
     f"results/verify/.failed-{os.getpid()}-{__import__('time').time_ns()}-"
 )
 
-from verify_run import report_verdicts  # noqa: E402 (workflow/scripts)
+from aeroservo.workflow.verify_run import report_verdicts  # noqa: E402
 
 # The hooks registered before this file (common.smk's) still run first: Snakemake keeps one of each.
 _EARLIER_ONSUCCESS = globals().get("onsuccess")
@@ -58,10 +58,12 @@ localrules:
 rule verify_data:
     input:
         src("cli"),
+        workflow_modules("job", "verify_run"),
         REFERENCE_DATA,
         # tolerances.csv when it exists: without it the job still runs and says so
         lambda w: [REFERENCE_TOLERANCES] if os.path.exists(REFERENCE_TOLERANCES) else [],
         data=DATA_TARGETS,
+        job_script="workflow/scripts/verify_run.py",
     output:
         **VERIFY_REPORT,
         declared="results/verify/declared.txt",
@@ -74,31 +76,39 @@ rule verify_data:
     conda:
         ENV
     params:
-        mode="record",
-        reference=lambda w: REFERENCE_DIR,
-        verdict=None,
-    script:
-        "../scripts/verify_run.py"
+        **job_params(
+            "verify_data",
+            mode="record",
+            reference=lambda w: REFERENCE_DIR,
+            verdict=None,
+        ),
+    shell:
+        JOB
 
 
 rule verify:
     """Target: compare the data on disk now with the references; the run fails unless every row passed."""
     input:
         src("cli"),
+        workflow_modules("job", "verify_run"),
         REFERENCE_DATA,
         # tolerances.csv when it exists: without it the job still runs and says so
         lambda w: [REFERENCE_TOLERANCES] if os.path.exists(REFERENCE_TOLERANCES) else [],
         data=DATA_TARGETS,
+        job_script="workflow/scripts/verify_run.py",
     log:
         "results/logs/verify.log",
     conda:
         ENV
     params:
-        mode="check",
-        reference=lambda w: REFERENCE_DIR,
-        verdict=lambda w: f"{VERIFY_VERDICTS}verify",
-    script:
-        "../scripts/verify_run.py"
+        **job_params(
+            "verify",
+            mode="check",
+            reference=lambda w: REFERENCE_DIR,
+            verdict=lambda w: f"{VERIFY_VERDICTS}verify",
+        ),
+    shell:
+        JOB
 
 
 rule verify_search:
@@ -113,11 +123,18 @@ rule verify_search:
             "results/reference/search/supported.csv",
         ],
         tolerances="results/reference/tolerances.csv",
+        job_script="workflow/scripts/search_verify.py",
     log:
         "results/search/logs/verify_search.log",
     conda:
         ENV
     params:
-        files=["search/summary.csv", "search/supported.csv"],  # their names in tolerances.csv
-    script:
-        "../scripts/search_verify.py"
+        **job_params(
+            "verify_search",
+            files=[
+                "search/summary.csv",
+                "search/supported.csv",
+            ],  # their names in tolerances.csv
+        ),
+    shell:
+        JOB

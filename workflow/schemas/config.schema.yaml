@@ -8,7 +8,7 @@ definitions:
     description: An evenly spaced grid, numpy.linspace(start, stop, num), with start != stop.
     additionalProperties: false
     required: [start, stop, num]
-    x-nonzero-span: true   # checked by workflow/scripts/config_checks.py
+    x-nonzero-span: true   # checked by aeroservo.workflow.config_checks
     properties:
       start: {type: number}
       stop: {type: number}

@@ -7,7 +7,7 @@ file), so its numbers are those a job of its own would compute from them.
 """
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.cases import airfoil_from_config
 from aeroservo.flutter import exact_flutter_table
 from aeroservo.products import closed_loop_tables, open_loop_tables

@@ -1,7 +1,7 @@
 """Adapter: the answer figures, the default beside the best supported candidate (aeroservo.plots.answer_*)."""
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.supported import answer_labels
 from aeroservo.plots import answer_envelope_plot, answer_history_plot, answer_root_locus_plot
 

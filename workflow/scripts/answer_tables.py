@@ -2,8 +2,8 @@
 (aeroservo.answer): the airfoil's Figs. 6 and 7, the aircraft's Figs. 10 and 13."""
 import pandas as pd
 
-import adapter
-import search_io
+from aeroservo.workflow import adapter
+from aeroservo.workflow import search_io
 from aeroservo.answer import ANSWER_TABLES, RUN_TABLES, aircraft_answer, airfoil_answer, answer_configs
 from aeroservo.supported import check_supported, compared_ids
 

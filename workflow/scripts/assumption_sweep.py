@@ -2,7 +2,7 @@
 the sweep's figure from the table as written (how far each assumption moves each key result)."""
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.plots import assumption_sweep_plot
 from aeroservo.sweeps import sweep_table
 

@@ -6,7 +6,7 @@ the key results whose exact inputs an earlier variant of the share had (the airf
 aircraft-only assumption, say) is taken from it, so a variant's numbers are those its own job would
 compute. Each file is written as soon as it is done.
 """
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, grid_values, tailoring_settings
 from aeroservo.sweeps import key_results
 

@@ -1,7 +1,7 @@
 """Adapter: one chunk of a cost grid's shear-centre rows (Figs. 3, 5)."""
 import numpy as np
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.products import cost_grid_table
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

@@ -2,7 +2,7 @@
 solved here, with the model's open-loop boundaries."""
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.products import cost_grid_table, open_loop_summary
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

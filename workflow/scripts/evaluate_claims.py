@@ -1,7 +1,7 @@
 """Adapter: the paper's claims (paper/claims.csv) with the project's values and verdicts."""
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.claims import evaluate_claims
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

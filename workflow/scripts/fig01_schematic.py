@@ -1,5 +1,5 @@
 """Adapter: Fig. 1, the aircraft model drawn from its own geometry, and the geometry it drew."""
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.cases import aircraft_from_config
 from aeroservo.schematic import aircraft_schematic_plot, schematic_geometry
 

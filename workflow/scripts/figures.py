@@ -6,7 +6,7 @@ function reads the data and calls one plotting function of ``aeroservo.plots``.
 """
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.plots import (boundaries_plot, cost_contour_plot, envelope_plot, pole_zero_plot, root_locus_plot,
                              sensitivity_history_plot, tailoring_history_plot)
 

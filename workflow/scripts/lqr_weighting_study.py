@@ -1,5 +1,5 @@
 """Adapter: which LQR weighting convention reproduces the paper's statements (evidence table)."""
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, grid_values
 from aeroservo.sweeps import weighting_study
 

@@ -1,5 +1,5 @@
 """Adapter: open-loop stability boundaries over a_e (and tail size for the aircraft)."""
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.products import open_loop_tables
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

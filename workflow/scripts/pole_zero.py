@@ -1,7 +1,7 @@
 """Adapter: open-loop poles and channel zeros against airspeed (Figs. 4, 8, 12)."""
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.products import pole_zero_table
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

@@ -20,7 +20,7 @@ from nbclient import NotebookClient
 from nbconvert import HTMLExporter
 from traitlets.config import Config
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.reporting import CONTENTS_PLACEHOLDER, table_of_contents
 
 

@@ -5,7 +5,7 @@
 """
 import yaml
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.reporting import figure_caption_rst
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

@@ -4,7 +4,7 @@ import sys
 
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.rulegraph import edges_from_dot, rule_graph_plot
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

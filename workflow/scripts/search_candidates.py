@@ -1,6 +1,6 @@
 """Adapter: the candidates one stage of the reconstruction search evaluates."""
-import adapter
-import search_io
+from aeroservo.workflow import adapter
+from aeroservo.workflow import search_io
 from aeroservo.search import stage_candidates
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

@@ -1,8 +1,8 @@
 """Adapter: the reconstruction search's figures."""
 import pandas as pd
 
-import adapter
-import search_io
+from aeroservo.workflow import adapter
+from aeroservo.workflow import search_io
 from aeroservo.search_plots import search_claims_plot, search_never_reproduced_plot, search_score_by_dimension_plot
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

@@ -1,8 +1,8 @@
 """Adapter: a stage's claims gathered from its chunks, in chunk order."""
 import pandas as pd
 
-import adapter
-import search_io
+from aeroservo.workflow import adapter
+from aeroservo.workflow import search_io
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 frames = [search_io.read_claims(path) for path in snakemake.input.chunks]  # noqa: F821

@@ -1,6 +1,6 @@
 """Adapter: the search's candidates.csv and summary.csv."""
-import adapter
-import search_io
+from aeroservo.workflow import adapter
+from aeroservo.workflow import search_io
 from aeroservo.search import STAGES, search_outputs
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

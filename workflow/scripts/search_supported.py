@@ -1,8 +1,8 @@
 """Adapter: the search's supported set, supported.csv (aeroservo.supported.supported_set)."""
 import pandas as pd
 
-import adapter
-import search_io
+from aeroservo.workflow import adapter
+from aeroservo.workflow import search_io
 from aeroservo.supported import check_against_summary, supported_set
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake

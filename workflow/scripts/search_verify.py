@@ -4,7 +4,7 @@ committed references, compared as they are on disk now (the same comparison and 
 import sys
 from pathlib import Path
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo import verify
 from aeroservo.cli import format_report, read_table, read_tolerances
 

@@ -5,7 +5,7 @@ what is plotted from its designs: the closed-loop root loci of the initial and f
 Those tables are computed from the history as written (read back from its file), so they are the
 numbers a job of their own would compute from it.
 """
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.evaluation import tailoring_history
 from aeroservo.products import pole_zero_table, root_locus_table
 

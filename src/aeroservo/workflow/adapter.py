@@ -1,11 +1,10 @@
-"""Shared plumbing for the rule scripts: logging, grids from config, atomic writes, figures.
+"""Shared plumbing for the adapter scripts (workflow/scripts): logging, grids from config, atomic writes, figures.
 
 Science does not live here; this module only moves data between files and ``aeroservo``.
 """
 from __future__ import annotations
 
 import atexit
-import gc
 import hashlib
 import json
 import logging
@@ -16,6 +15,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from . import freeze_heap
 
 # CSV floats: 15 significant digits round-trip every value the verify step compares.
 FLOAT_FORMAT = "%.15g"
@@ -46,8 +46,8 @@ def start(snakemake) -> logging.Logger:
     # The imported modules' objects live as long as the job, and nothing needs collecting at its
     # exit: frozen, they are skipped by every garbage collection (the figure job: 10.9 -> 10.0 s),
     # and so is everything at exit (0.1-0.15 s of each job's exit with numpy, pandas and scipy).
-    gc.freeze()
-    atexit.register(gc.freeze)
+    freeze_heap()
+    atexit.register(freeze_heap)
     logger.info("rule %s: outputs %s", snakemake.rule, list(snakemake.output))
     logger.info("provenance: %s", write_provenance(snakemake))
     return logger
