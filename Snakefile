@@ -10,6 +10,9 @@ from aeroservo.workflow import freeze_heap
 from aeroservo.workflow.config_checks import ConfigError, load_yaml
 
 min_version("9.0")
+# Snakemake's objects live as long as the run: frozen, no garbage collection traverses them again
+# (aeroservo.workflow.freeze_heap; measured in workflow/README.md, "Speed")
+freeze_heap()
 
 CONFIG_FILE = "workflow/config/config.yaml"
 # Snakemake's own reader takes a duplicate key silently and names no line: read every config
@@ -50,5 +53,3 @@ include: "workflow/rules/answer.smk"
 # Before any job (a dry run too): the CPU-time estimate, printed when it is above
 # cost_model.report_above_minutes (common.smk)
 report_cpu_estimate(ASSUMPTION_VARIANT_JOBS)
-# The rules, jobs and configuration read above live as long as the run (aeroservo.workflow)
-freeze_heap()

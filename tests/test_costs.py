@@ -179,13 +179,14 @@ def test_a_dry_run_prints_the_estimate_above_the_threshold_only(tmp_path):
     assert code == 0, message
     assert HEADER not in message  # the default build stays quiet
     # nothing is built in the copy: the dry run plans every job, and the estimate counts the same
-    assert _planned_jobs(message) == build_cpu_estimate(CONFIG, _studies(CONFIG)).jobs
+    # (a dry run without --cores has one core: one assumption-variant job, assumptions.smk)
+    assert _planned_jobs(message) == build_cpu_estimate(CONFIG, _studies(CONFIG), variant_jobs=1).jobs
     capped = deep_merge(copy.deepcopy(CONFIG), every_cap())
     for quiet in ([], ["--quiet"]):
         code, message = _dry_run(project, "--configfile", "caps.yaml", *quiet)
         assert code == 0, message
         if not quiet:  # 1000 chunk jobs for each of the paper's cost grids
-            assert _planned_jobs(message) == build_cpu_estimate(capped, _studies(capped)).jobs > 2000
+            assert _planned_jobs(message) == build_cpu_estimate(capped, _studies(capped), variant_jobs=1).jobs > 2000
         block = message[message.index(HEADER):].splitlines()[:4]
         assert " h (above cost_model.report_above_minutes" in block[0], message
         assert any(line.startswith("  open_loop.aircraft: 2001 a_e × 6 tail ratios × 100000 sweep points ≈ ")

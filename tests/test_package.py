@@ -205,3 +205,25 @@ def test_a_wheel_builds_and_installs_in_a_fresh_venv(tmp_path):
     version, where = done.stdout.split()
     assert version == PYPROJECT["version"] and Path(where).is_relative_to(venv), done.stdout
     assert (venv / "bin" / "aeroservo").is_file()  # the console script (its numerics need the lock's packages)
+
+
+def _ast_sibling_imports(text):
+    found = set()
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module is None:
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 1:
+            found.add(node.module.split(".")[0])
+        elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("aeroservo."):
+            found.add(node.module.split(".")[1])
+    return found
+
+
+def test_the_rule_inputs_import_scan_reads_what_python_imports():
+    """common.smk's src() finds a module's sibling imports with a regular expression
+    (aeroservo.workflow.sources), not a parse: it must give what the syntax tree gives."""
+    from aeroservo.workflow.sources import sibling_imports
+
+    differ = {path.name: sibling_imports(path.read_text()) ^ _ast_sibling_imports(path.read_text())
+              for path in sorted((ROOT / "src" / "aeroservo").glob("*.py"))}
+    assert not {name: d for name, d in differ.items() if d}

@@ -100,8 +100,9 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
     # each tailoring job also writes its root loci (and the aircraft's, its final poles and zeros)
     tailoring_products = {"airfoil_tailoring", "aircraft_tailoring", "airfoil_pole_zero",
                           "figures_paper", "figures_seconds_weighting",
-                          # the sweeps module imports tailoring: the assumption variants and the weighting study
-                          "assumption_variants_1of2", "assumption_variants_2of2", "assumption_sweep", "lqr_weighting_study",
+                          # the sweeps module imports tailoring: the assumption variants (one job in a dry
+                          # run, which has one core: assumptions.smk) and the weighting study
+                          "assumption_variants_1of1", "assumption_sweep", "lqr_weighting_study",
                           "claims", "verify_data", "report",
                           # the search answer's histories of the default and the supported set
                           "answer_airfoil", "answer_aircraft", "answer_figures"}

@@ -1,11 +1,12 @@
 # The assumptions sweep: the key results rebuilt with each alternative of each reconstructed
-# assumption (config `assumptions:`), the variants shared out over two jobs (each variant is a few
-# seconds of work, and a job of its own would spend about as long again starting Python; one job
-# for all was the build's longest job, on its critical path), gathered into one table and figure.
+# assumption (config `assumptions:`), the variants shared out over a few jobs (each variant is a few
+# seconds of work, and a job of its own would spend about as long again starting Python and lose
+# the parts a job's variants share; one job for all was the build's longest, on its critical path),
+# gathered into one table and figure.
 
-# Jobs the variants are dealt out to, in turn (one per core of the 2-core machine this is tuned on):
-# `assumption_variants_1of2`, `assumption_variants_2of2`.
-ASSUMPTION_VARIANT_JOBS = 2
+
+# ASSUMPTION_VARIANT_JOBS (common.smk): `assumption_variants_1of2` and `_2of2` with -j2
+VARIANT_PARAMS = variant_params()
 
 
 for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
@@ -18,7 +19,7 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
             script_inputs("sweeps", "cases"),
             job_script="workflow/scripts/assumption_variants.py",
         output:
-            [path for path, _ in _share],
+            _share,
         log:
             f"results/logs/assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}.log",
         benchmark:
@@ -31,8 +32,8 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
         params:
             **job_params(
                 f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}",
-                # one entry per output file, in the same order
-                variants=[variant for _, variant in _share],
+                # every variant by its output file (the job computes its outputs')
+                **VARIANT_PARAMS,
             ),
         shell:
             JOB

@@ -1,6 +1,5 @@
 # Helpers shared by every stage: src dependency tracking, the environment of jobs, the config
 # and study validation, and the models built from them (a bad value fails at start-up, naming its key).
-import ast
 import functools
 import os
 import sys
@@ -39,6 +38,7 @@ from aeroservo.products import COST_GRID_FIGURES  # noqa: E402
 from aeroservo.claims import claim_context  # noqa: E402
 from aeroservo.contracts import udes_label  # noqa: E402
 from aeroservo.costs import build_cpu_estimate  # noqa: E402
+from aeroservo.workflow.sources import sibling_imports  # noqa: E402
 from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)
 from aeroservo.workflow.config_checks import (
     ConfigError,
@@ -233,22 +233,49 @@ def variant_files(wildcards=None):
     return [f"results/assumptions/{name}/{i}.csv" for name, i in ASSUMPTION_VARIANTS]
 
 
+def variant_params():
+    """What every variant job reads (the same for each, so that dealing the variants out to more or
+    fewer jobs reruns none): the configuration, without the cost model (which changes no result: a
+    new measurement reruns no variant), and ``{output file: (assumption, value)}`` of every variant
+    (the baseline's: ``("baseline", None)``)."""
+    return {
+        "config": {k: v for k, v in config.items() if k != "cost_model"},
+        "variants": {
+            path: {"assumption": name, "value": value}
+            for path, ((name, _), (value, _)) in zip(
+                variant_files(), ASSUMPTION_VARIANTS.items()
+            )
+        },
+    }
+
+
 def variant_share(part, jobs):
-    """The ``(output file, variant)`` pairs of assumption-variant job ``part`` (1-based) of ``jobs``:
-    the variants dealt out in turn (assumptions.smk)."""
-    pairs = list(zip(variant_files(), ASSUMPTION_VARIANTS.items()))
-    # without the cost model, which changes no result: a new measurement reruns no variant
-    return [
-        (
-            path,
-            {
-                "assumption": name,
-                "value": value,
-                "config": {k: v for k, v in variant.items() if k != "cost_model"},
-            },
-        )
-        for path, ((name, _), (value, variant)) in pairs[part - 1 :: jobs]
-    ]
+    """The output files of assumption-variant job ``part`` (1-based) of ``jobs``: the variants
+    dealt out in turn (assumptions.smk)."""
+    return variant_files()[part - 1 :: jobs]
+
+
+def variant_jobs():
+    """How many jobs the variants are dealt out to: one per core of the run (`workflow.cores`, e.g.
+    `-j2`), at most one per variant; one per variant when no core count is given (a cluster's
+    --executor). Exported, so that a cluster job's own Snakemake defines the same rules.
+    """
+    try:
+        cores = workflow.cores
+    except WorkflowError:
+        cores = len(ASSUMPTION_VARIANTS)
+    os.environ.setdefault(
+        "AEROSERVO_VARIANT_JOBS", str(max(1, min(cores, len(ASSUMPTION_VARIANTS))))
+    )
+    return int(os.environ["AEROSERVO_VARIANT_JOBS"])
+
+
+ASSUMPTION_VARIANT_JOBS = variant_jobs()
+
+
+# passed on to a job's own Snakemake on a cluster (Snakemake's envvars directive)
+envvars:
+    "AEROSERVO_VARIANT_JOBS",
 
 
 def cfg(*keys):
@@ -278,24 +305,11 @@ def study_title(text):
 
 @functools.cache
 def _imports(source_name):
-    """Sibling modules of aeroservo imported by the module ``source_name`` (relative imports).
+    """Sibling modules of aeroservo imported by the module ``source_name``.
 
-    Cached: every rule asks for its modules, and parsing them again was half of start-up's CPU.
+    Cached: every rule asks for its modules (aeroservo.workflow.sources reads them).
     """
-    tree = ast.parse((SRC_PACKAGE / f"{source_name}.py").read_text())
-    found = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module is None:
-            found.update(alias.name for alias in node.names)  # from . import lqr
-        elif isinstance(node, ast.ImportFrom) and node.level == 1:
-            found.add(node.module.split(".")[0])
-        elif (
-            isinstance(node, ast.ImportFrom)
-            and node.module
-            and node.module.startswith("aeroservo.")
-        ):
-            found.add(node.module.split(".")[1])
-    return found
+    return sibling_imports((SRC_PACKAGE / f"{source_name}.py").read_text())
 
 
 def src(*names):

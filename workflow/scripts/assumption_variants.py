@@ -1,12 +1,16 @@
 """Adapter: the key results under a share of the variants of the assumptions, one output file per variant
-(rules ``assumption_variants_<k>of<n>``, which deal the variants out in turn).
+(rules ``assumption_variants_<k>of<n>``, which deal the variants out in turn; ``params.variants`` holds
+every variant by its output file, ``params.config`` the configuration they change one value of).
 
 The share's variants run in this one process: the models and laws are rebuilt per variant, and a part of
 the key results whose exact inputs an earlier variant of the share had (the airfoil's rows under an
 aircraft-only assumption, say) is taken from it, so a variant's numbers are those its own job would
 compute. Each file is written as soon as it is done.
 """
+import copy
+
 from aeroservo.workflow import adapter
+from aeroservo.search import deep_merge
 from aeroservo.cases import aircraft_from_config, airfoil_from_config, control_settings, grid_values, tailoring_settings
 from aeroservo.sweeps import key_results
 
@@ -30,12 +34,14 @@ def variant_results(c, reuse):
 
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
-variants = snakemake.params.variants  # noqa: F821
-if len(variants) != len(snakemake.output):  # noqa: F821
-    raise ValueError(f"{len(variants)} variants for {len(snakemake.output)} output files")  # noqa: F821
+p = snakemake.params  # noqa: F821
 reuse = {}
-for variant, path in zip(variants, snakemake.output):  # noqa: F821
-    frame = variant_results(variant["config"], reuse)
+for path in snakemake.output:  # noqa: F821
+    variant = p.variants[path]
+    # as common.smk's load_assumption_variants builds (and checks) it
+    c = p.config if variant["assumption"] == "baseline" else deep_merge(
+        copy.deepcopy(p.config), {"assumptions": {variant["assumption"]: {"value": variant["value"]}}})
+    frame = variant_results(c, reuse)
     frame.insert(0, "assumption_value", str(variant["value"]))
     frame.insert(0, "assumption", variant["assumption"])
     log.info("%s = %s -> %s:\n%s", variant["assumption"], variant["value"], path, frame.to_string())

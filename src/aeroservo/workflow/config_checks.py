@@ -31,9 +31,9 @@ class ConfigError(ValueError):
     """A YAML file or a configuration value the pipeline cannot take (the message says where)."""
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """PyYAML's safe loader, except that a key given twice in one mapping is an error (PyYAML
-    keeps the last value silently)."""
+class _Strict:
+    """A safe loader's constructor, except that a key given twice in one mapping is an error
+    (PyYAML keeps the last value silently)."""
 
     def construct_mapping(self, node, deep=False):
         seen = {}
@@ -49,6 +49,25 @@ class _StrictLoader(yaml.SafeLoader):
                 raise yaml.MarkedYAMLError(problem=f"duplicate key {key!r} (first given at line {first.line + 1}, "
                                                    f"column {first.column + 1})", problem_mark=key_node.start_mark)
         return super().construct_mapping(node, deep=deep)
+
+
+class _StrictLoader(_Strict, yaml.SafeLoader):
+    """PyYAML's pure-Python safe loader, strict: its messages name the line and column."""
+
+
+#: The same strict loader on libyaml's parser when PyYAML has it, about ten times faster; a file
+#: it refuses is read again by :class:`_StrictLoader`, whose messages the checks give.
+_FastStrictLoader = type("_FastStrictLoader", (_Strict, yaml.CSafeLoader), {}) if yaml.__with_libyaml__ else None
+
+
+def _document(text: str, loader_class):
+    """(node, data) of the one YAML document ``text``."""
+    loader = loader_class(text)
+    try:
+        node = loader.get_single_node()
+        return node, None if node is None else loader.construct_document(node)
+    finally:
+        loader.dispose()
 
 
 def _where(path, mark) -> str:
@@ -77,17 +96,19 @@ def load_yaml(path, what: str = "", name=None) -> dict:
         text = path.read_bytes().decode("utf-8")
     except UnicodeDecodeError as error:
         raise ConfigError(f"{name}: not UTF-8 text (byte {error.start})") from None
-    loader = _StrictLoader(text)
     try:
-        node = loader.get_single_node()
-        data = None if node is None else loader.construct_document(node)
+        if _FastStrictLoader is not None:
+            try:
+                node, data = _document(text, _FastStrictLoader)
+            except yaml.YAMLError:
+                node, data = _document(text, _StrictLoader)  # the message, as the checks give it
+        else:
+            node, data = _document(text, _StrictLoader)
     except yaml.MarkedYAMLError as error:
         context = "" if error.context_mark is None else f" ({error.context}: {_where(name, error.context_mark)})"
         raise ConfigError(f"{_where(name, error.problem_mark or error.context_mark)}: {error.problem}{context}") from None
     except yaml.YAMLError as error:
         raise ConfigError(f"{name}: not valid YAML ({error})") from None
-    finally:
-        loader.dispose()
     holds = f" ({what})" if what else ""
     if node is None:
         raise ConfigError(f"{name}, line 1, column 1: the file is empty; it must be a mapping{holds}")

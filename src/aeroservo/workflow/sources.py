@@ -1,0 +1,45 @@
+"""Which modules of ``aeroservo`` a module imports: how workflow/rules/common.smk's ``src()`` finds
+the src files a rule uses (its inputs, so that a change to one reruns exactly the jobs that use it).
+
+Read with one regular expression instead of :func:`ast.parse` (a third of a dry run's start-up went
+to parsing the modules); tests/test_package.py checks that both give the same modules for every
+module of the package.
+"""
+from __future__ import annotations
+
+import re
+
+# `from . import a, b`, `from .x import y`, `from aeroservo.x import y` (parenthesised names too),
+# at any indentation (a function's lazy import counts)
+_IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.|aeroservo\.)(\w*)[\w.]*[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
+
+
+def _names(listed: str) -> set:
+    names = set()
+    for line in listed.strip("()").splitlines():
+        for name in line.split("#")[0].split(","):
+            if name.strip():
+                names.add(name.split(" as ")[0].strip())
+    return names
+
+
+def sibling_imports(text: str) -> set:
+    """The modules of ``aeroservo`` that the module source ``text`` imports.
+
+    Parameters
+    ----------
+    text : str
+        A module's source.
+
+    Returns
+    -------
+    set of str
+        Module names, as in ``aeroservo.<name>`` (``from . import x`` gives ``x``).
+    """
+    found = set()
+    for prefix, module, listed in _IMPORT.findall(text):
+        if prefix == "." and not module:
+            found |= _names(listed)
+        else:
+            found.add(module)
+    return found
