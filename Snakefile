@@ -11,7 +11,7 @@ from aeroservo.workflow.config_checks import ConfigError, load_yaml
 
 min_version("9.0")
 # Snakemake's objects live as long as the run: frozen, no garbage collection traverses them again
-# (aeroservo.workflow.freeze_heap; measured in workflow/README.md, "Speed")
+# (aeroservo.workflow.freeze_heap; measured in docs/performance.md)
 freeze_heap()
 
 CONFIG_FILE = "workflow/config/config.yaml"
@@ -53,3 +53,6 @@ include: "workflow/rules/answer.smk"
 # Before any job (a dry run too): the CPU-time estimate, printed when it is above
 # cost_model.report_above_minutes (common.smk)
 report_cpu_estimate(ASSUMPTION_VARIANT_JOBS)
+
+# The rules and their jobs live as long as the run: frozen too, before the DAG is built
+freeze_heap()

@@ -18,10 +18,10 @@ import gc
 def freeze_heap() -> None:
     """Move every object alive now out of the garbage collector's reach (:func:`gc.freeze`).
 
-    Called where the objects made so far live until the process exits: after the Snakefile is
-    read (Snakemake's rules, jobs and the validated config), and in every job after its imports
-    (:func:`aeroservo.workflow.adapter.start`). The collector then never traverses them again,
-    and at exit frozen objects skip the interpreter's final collections (measured:
-    workflow/README.md, "Speed").
+    Called where the objects made so far live until the process exits: at the Snakefile's top
+    (Snakemake's own), after the rule files are read (the rules and the validated config), and in
+    every job after its imports and at its exit (:func:`aeroservo.workflow.adapter.start`). The
+    collector then never traverses them again, and at exit frozen objects skip the interpreter's
+    final collections (measured: docs/performance.md, issue 18).
     """
     gc.freeze()
