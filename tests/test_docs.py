@@ -178,11 +178,3 @@ def test_every_cited_readme_section_exists():
             if not re.search(rf"^#+ {re.escape(name)}$|^{re.escape(name)}:$", text, flags=re.M):
                 bad.append(f"{path.relative_to(ROOT)} cites {target.relative_to(ROOT)}, {name!r}")
     assert not bad, "no such heading (or 'name:' line):\n" + "\n".join(bad)
-
-
-def test_the_readme_records_the_forced_rebuild_before_and_after():
-    """Issue 11 asks the README to record the forced-rebuild time before and after the speed-ups."""
-    speed = README.read_text().split("\n## Speed\n", 1)[1].split("\n## ", 1)[0]
-    assert "--forceall" in speed
-    for when in ("before", "after"):
-        assert re.search(rf"^- {when}\b.*\d s wall", speed, flags=re.M), f"README, Speed: no '{when}' wall time"

@@ -17,8 +17,6 @@ import importlib
 import inspect
 import re
 
-import pytest
-
 import aeroservo
 
 _SECTION = re.compile(r"^\s*([A-Z][A-Za-z ]+)\n\s*-{3,}\s*$", re.MULTILINE)
@@ -48,7 +46,7 @@ def _all_public():
     return sorted(seen.values(), key=lambda item: item[0])
 
 
-PUBLIC = [pytest.param(q, o, id=q) for q, o in _all_public()]
+PUBLIC = _all_public()
 
 
 def sections(doc: str) -> dict[str, str]:
@@ -112,32 +110,36 @@ def missing_units(obj) -> list[str]:
             and not _NOT_QUANTITY_TYPE.search(kind) and not _UNITS.search(text)]
 
 
+def offences(qualname, obj) -> list[str]:
+    """What ``obj``'s docstring breaks of the rules above (the module docstring), one line each."""
+    if not signature_parameters(obj):
+        return []
+    if not obj.__doc__:
+        return [f"{qualname} has no docstring"]
+    found = []
+    missing = missing_parameters(obj)
+    if missing:
+        found.append(f"{qualname}: parameters not in its docstring: {missing}")
+    # prose inside a Parameters section would read as an entry: it belongs in Notes
+    bad = [name for name in documented_parameters(obj) if not re.fullmatch(r"\*{0,2}\w+", name)]
+    if bad:
+        found.append(f"{qualname}: Parameters/Attributes lines that are not parameter names: {bad}")
+    units = missing_units(obj)
+    if units:
+        found.append(f"{qualname}: float/array parameters without [units]: {units}")
+    return found
+
+
 def test_public_objects_found():
-    names = [p.values[0] for p in PUBLIC]
+    names = [qualname for qualname, _ in PUBLIC]
     assert len(names) > 50
     assert "aeroservo.flutter.aerodynamic_matrix" in names
 
 
-@pytest.mark.parametrize("qualname, obj", PUBLIC)
-def test_parameters_documented(qualname, obj):
-    if not signature_parameters(obj):
-        return
-    assert obj.__doc__, f"{qualname} has no docstring"
-    missing = missing_parameters(obj)
-    assert not missing, f"{qualname}: parameters not in its docstring: {missing}"
-
-
-@pytest.mark.parametrize("qualname, obj", PUBLIC)
-def test_entries_are_parameter_names(qualname, obj):
-    """Prose inside a Parameters section would read as an entry: it belongs in Notes."""
-    bad = [name for name in documented_parameters(obj) if not re.fullmatch(r"\*{0,2}\w+", name)]
-    assert not bad, f"{qualname}: Parameters/Attributes lines that are not parameter names: {bad}"
-
-
-@pytest.mark.parametrize("qualname, obj", PUBLIC)
-def test_quantities_have_units(qualname, obj):
-    missing = missing_units(obj)
-    assert not missing, f"{qualname}: float/array parameters without [units]: {missing}"
+def test_every_public_docstring_documents_its_parameters_with_units():
+    """One test for the whole namespace: its failure lists every offender, one line each."""
+    found = [line for qualname, obj in PUBLIC for line in offences(qualname, obj)]
+    assert not found, f"{len(found)} docstring problems:\n" + "\n".join(found)
 
 
 def test_checks_can_fail():
@@ -151,3 +153,6 @@ def test_checks_can_fail():
         """
     assert missing_parameters(undocumented) == ["count"]
     assert missing_units(undocumented) == ["speed"]
+    assert offences("undocumented", undocumented) == [
+        "undocumented: parameters not in its docstring: ['count']",
+        "undocumented: float/array parameters without [units]: ['speed']"]
