@@ -2,7 +2,7 @@
 beside what was recorded when each gap was explained (paper/claims_recorded.csv)."""
 import pandas as pd
 
-import adapter
+from aeroservo.workflow import adapter
 from aeroservo.claims import evaluate_claims
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
