@@ -228,3 +228,14 @@ def test_the_rule_inputs_import_scan_reads_what_python_imports():
     differ = {path.name: sibling_imports(path.read_text()) ^ _ast_sibling_imports(path.read_text())
               for path in sorted((ROOT / "src" / "aeroservo").glob("*.py"))}
     assert not {name: d for name, d in differ.items() if d}
+
+
+def test_every_data_file_of_the_package_is_a_rule_input_of_its_reader():
+    """A data file beside the modules (the figure style) is followed as a rule input only when
+    aeroservo.workflow.sources.DATA_FILES names it, under a module that exists."""
+    from aeroservo.workflow.sources import DATA_FILES
+
+    package = ROOT / "src" / "aeroservo"
+    data = {p.name for p in package.iterdir() if p.is_file() and p.suffix not in (".py", ".pyc")}
+    assert data == {name for names in DATA_FILES.values() for name in names}
+    assert all((package / f"{module}.py").is_file() for module in DATA_FILES)

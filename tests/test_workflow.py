@@ -113,6 +113,7 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
         "schematic.py": {"fig01", "verify_data", "report"},
         # the one figure style: every figure (aeroservo.style)
         "style.py": figure_rules | {"answer_figures", "fig01", "rulegraph"},
+        "aeroservo.mplstyle": figure_rules | {"answer_figures", "fig01", "rulegraph"},
         "tailoring.py": tailoring_products,
         # the answer's tables build candidates through aeroservo.search, which imports the claims
         "claims.py": {"claims", "report", "answer_airfoil", "answer_aircraft", "answer_figures", "verify_data"},

@@ -38,7 +38,7 @@ from aeroservo.products import COST_GRID_FIGURES  # noqa: E402
 from aeroservo.claims import claim_context  # noqa: E402
 from aeroservo.contracts import udes_label  # noqa: E402
 from aeroservo.costs import build_cpu_estimate  # noqa: E402
-from aeroservo.workflow.sources import sibling_imports  # noqa: E402
+from aeroservo.workflow.sources import DATA_FILES, sibling_imports  # noqa: E402
 from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)
 from aeroservo.workflow.config_checks import (
     ConfigError,
@@ -313,8 +313,9 @@ def _imports(source_name):
 
 
 def src(*names):
-    """The src files that the modules ``names`` use, transitively: declared as rule inputs
-    so that a change to a src module reruns exactly the targets whose code imports it.
+    """The src files that the modules ``names`` use, transitively, with the data files they read
+    (aeroservo.workflow.sources.DATA_FILES): declared as rule inputs so that a change to a src
+    module reruns exactly the targets whose code imports it.
     (``aeroservo/__init__.py`` only re-exports names and is deliberately not tracked.)
     """
     seen, todo = set(), list(names)
@@ -323,7 +324,8 @@ def src(*names):
         if name not in seen:
             seen.add(name)
             todo.extend(_imports(name))
-    return sorted(str((SRC_PACKAGE / f"{m}.py").relative_to(ROOT)) for m in seen)
+    files = [f"{m}.py" for m in seen] + [data for m in seen for data in DATA_FILES.get(m, ())]
+    return sorted(str((SRC_PACKAGE / f).relative_to(ROOT)) for f in files)
 
 
 def workflow_modules(*names):

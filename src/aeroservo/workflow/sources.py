@@ -9,6 +9,10 @@ from __future__ import annotations
 
 import re
 
+#: The package's data files, by the module that reads them: inputs of every rule whose code
+#: imports that module, as its source is (tests/test_package.py: every data file is listed).
+DATA_FILES = {"style": ("aeroservo.mplstyle",)}
+
 # `from . import a, b`, `from .x import y`, `from aeroservo.x import y` (parenthesised names too),
 # at any indentation (a function's lazy import counts)
 _IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.|aeroservo\.)(\w*)[\w.]*[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
