@@ -26,7 +26,8 @@ adds poles at ``-b_i U/b`` that are uncontrollable or unobservable.
 from __future__ import annotations
 
 import numbers
-from dataclasses import dataclass, field, replace
+from collections import OrderedDict
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 from functools import cached_property
 
 import numpy as np
@@ -294,6 +295,46 @@ def _check_real(key: str, value) -> None:
     _check(is_real and bool(np.isfinite(value)), key, value, "a finite real number")
 
 
+#: Own state spaces of the models built so far, by :func:`_value_key`, newest last. One candidate
+#: of the search builds 271 models of 94 distinct values (issue 16); equal values share one
+#: assembly. Bounded so a long search does not grow it.
+_OWN_STATE_SPACES: OrderedDict = OrderedDict()
+_OWN_STATE_SPACES_SIZE = 1024
+
+
+def _value_key(value):
+    """An exact, hashable key of a model's value (floats by their bits, so -0.0 != 0.0), or None.
+
+    None for a value of a type it does not know, which is then not shared.
+    """
+    if isinstance(value, (bool, str, int, type(None))):
+        return type(value).__name__, value
+    if isinstance(value, (float, np.floating)):
+        return type(value).__name__, float(value).hex()
+    if isinstance(value, (tuple, list)):
+        parts = tuple(_value_key(v) for v in value)
+        return None if None in parts else (type(value).__name__, parts)
+    if is_dataclass(value) and not isinstance(value, type):
+        parts = tuple(_value_key(getattr(value, f.name)) for f in fields(value))
+        return None if None in parts else (type(value).__module__, type(value).__qualname__, parts)
+    return None
+
+
+def _shared_own_state_space(model, assemble) -> PolynomialStateSpace:
+    """``assemble()`` made read-only, or the copy already made for an equal model (:data:`_OWN_STATE_SPACES`)."""
+    key = _value_key(model)
+    if key is None:
+        return assemble().read_only()
+    shared = _OWN_STATE_SPACES.get(key)
+    if shared is None:
+        shared = _OWN_STATE_SPACES[key] = assemble().read_only()
+        if len(_OWN_STATE_SPACES) > _OWN_STATE_SPACES_SIZE:
+            _OWN_STATE_SPACES.popitem(last=False)
+    else:
+        _OWN_STATE_SPACES.move_to_end(key)
+    return shared
+
+
 def check_model(model, argument: str = "model"):
     """Return ``model`` if it is a model, else raise a TypeError naming the argument.
 
@@ -559,8 +600,9 @@ class Airfoil:
     @cached_property
     def _own_coefficients(self) -> PolynomialStateSpace:
         # cached_property writes to the instance __dict__, which a frozen dataclass allows;
-        # replace() builds a new instance, so a changed model never sees a stale cache
-        return self._assembled(self.a_e).read_only()
+        # replace() builds a new instance, so a changed model never sees a stale cache; an equal
+        # model's assembly is reused (read-only, keyed by exact value)
+        return _shared_own_state_space(self, lambda: self._assembled(self.a_e))
 
     def _assembled(self, a_e) -> PolynomialStateSpace:
         wing = _wing_surface(self, a_e, np.eye(3))
@@ -750,7 +792,7 @@ class Aircraft:
 
     @cached_property
     def _own_coefficients(self) -> PolynomialStateSpace:
-        return self._assembled(self.a_e, self.x_bar).read_only()  # see Airfoil._own_coefficients
+        return _shared_own_state_space(self, lambda: self._assembled(self.a_e, self.x_bar))  # see Airfoil's
 
     def _assembled(self, a_e, x_bar) -> PolynomialStateSpace:
         af = self.airfoil

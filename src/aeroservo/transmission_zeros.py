@@ -160,6 +160,12 @@ def _zero_dynamics(A, b, c, d, r, markov):
     return np.linalg.eigvals(Z.T @ A_bar @ Z).astype(complex)
 
 
+def _output_and_noise(c, d, x):
+    """``c x + d`` and the rounding-error level of that dot product, for ``x = (sI - A)^-1 b``."""
+    noise = 10 * (x.shape[0] + 1) * _EPS * (np.abs(c) @ np.abs(x) + abs(d))
+    return complex(c @ x + d), float(noise)
+
+
 def _transfer_function(A, b, c, d, s):
     """``G(s)`` and the rounding-error level of the final dot product ``c x + d``."""
     n = A.shape[0]
@@ -167,8 +173,24 @@ def _transfer_function(A, b, c, d, s):
         x = np.linalg.solve(s * np.eye(n) - A, b.astype(complex))
     except np.linalg.LinAlgError:  # s is exactly a pole
         return complex(np.inf), 0.0
-    noise = 10 * (n + 1) * _EPS * (np.abs(c) @ np.abs(x) + abs(d))
-    return complex(c @ x + d), float(noise)
+    return _output_and_noise(c, d, x)
+
+
+def _transfer_functions(A, b, c, d, points):
+    """:func:`_transfer_function` at each of ``points``, with one stacked solve.
+
+    A stacked ``numpy.linalg.solve`` calls the same LAPACK routine on each matrix as a single
+    one does, so the values are bit for bit those of the point-by-point loop, without its
+    per-call overhead. When one ``s`` is exactly a pole the stack is singular: then point by point.
+    """
+    if not points:
+        return []
+    eye = np.eye(A.shape[0])
+    try:
+        X = np.linalg.solve(np.stack([s * eye - A for s in points]), b.astype(complex))
+    except np.linalg.LinAlgError:
+        return [_transfer_function(A, b, c, d, s) for s in points]
+    return [_output_and_noise(c, d, x) for x in X]
 
 
 def siso_zeros(A, b, c, d=0.0, *, minimal=True, verify_tol=1e-2, match_rtol=1e-4, absurd_factor=1e6):
@@ -271,13 +293,13 @@ def siso_zeros(A, b, c, d=0.0, *, minimal=True, verify_tol=1e-2, match_rtol=1e-4
     z_dyn = _zero_dynamics(A, b, c, d, r, markov)
     residual = np.empty(z.size)
     cross = np.empty(z.size)
-    for i, zi in enumerate(z):
-        size = max(abs(zi), s_floor)
-        h = 1e-3 * size
-        g0, noise0 = _transfer_function(A, b, c, d, zi)
-        ring, ring_noise = max(
-            (abs(g), noise) for g, noise in (_transfer_function(A, b, c, d, zi + h * e) for e in (1, 1j, -1, -1j))
-        )
+    sizes = [max(abs(zi), s_floor) for zi in z]
+    # each zero and four points on a small circle around it, solved as one stack
+    points = [p for zi, size in zip(z, sizes) for p in (zi, *(zi + 1e-3 * size * e for e in (1, 1j, -1, -1j)))]
+    values = _transfer_functions(A, b, c, d, points)
+    for i, (zi, size) in enumerate(zip(z, sizes)):
+        (g0, noise0), *ring_values = values[5 * i:5 * i + 5]
+        ring, ring_noise = max((abs(g), noise) for g, noise in ring_values)
         # Pessimistic: |G(z)| counted up, the ring counted down by rounding
         # noise, so a huge spurious zero where G is pure noise fails.
         margin = ring - ring_noise
