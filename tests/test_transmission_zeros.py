@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from aeroservo.transmission_zeros import siso_zeros
+import aeroservo.transmission_zeros as tz
+from aeroservo.transmission_zeros import output_zeros, siso_zeros
 from spectra import assert_same_spectrum
 
 
@@ -82,3 +83,41 @@ def test_bad_input_raises_value_error_naming_the_argument(call, argument):
     A, b, c = companion_realisation(np.array([1.0, 2.0]), np.array([1.0, 3.0, 2.0, 1.0]))
     with pytest.raises(ValueError, match=rf"^{argument}\b"):
         call(A, b, c)
+
+
+def _same_channel(a, b):
+    """Two ChannelZeros equal field by field, bit for bit (same machine, two code paths)."""
+    for name in ("zeros", "verified", "residual", "cross_check_error", "dropped"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    assert (a.relative_degree, a.n_dropped, a.n_removed_states) == (b.relative_degree, b.n_dropped, b.n_removed_states)
+
+
+def test_output_zeros_are_each_channels_siso_zeros_exactly():
+    # three outputs of one input, one of them (the uncontrollable mode's state) decoupled
+    true_zeros = np.array([-2.0, -0.5 + 1j, -0.5 - 1j])
+    A, b, c = companion_realisation(np.real(np.poly(true_zeros)), np.real(np.poly([-1.0, -3.0, -1 + 5j, -1 - 5j, -4.0])))
+    A = sla.block_diag(A, [[-7.0]])
+    A[0, -1] = 1.0
+    b = np.append(b, 0.0)
+    C = np.vstack([np.append(c, 1.0), np.eye(6)[0], np.eye(6)[2]])
+    for minimal in (True, False):
+        shared = output_zeros(A, b, C, minimal=minimal)
+        assert len(shared) == 3
+        for row, got in zip(C, shared):
+            _same_channel(got, siso_zeros(A, b, row, minimal=minimal))
+    assert_same_spectrum(output_zeros(A, b, C)[0].zeros, true_zeros, rtol=1e-8)
+    with pytest.raises(ValueError, match="C must have shape"):
+        output_zeros(A, b, C[:, :5])
+
+
+def test_stacked_transfer_functions_equal_the_point_by_point_loop():
+    rng = np.random.default_rng(7)
+    A = rng.standard_normal((6, 6)) - 2 * np.eye(6)
+    b, c = rng.standard_normal(6), rng.standard_normal(6)
+    points = [complex(p) for p in rng.standard_normal(9) + 1j * rng.standard_normal(9)]
+    assert tz._transfer_functions(A, b, c, 0.3, points) == [tz._transfer_function(A, b, c, 0.3, s) for s in points]
+    # a point exactly at a pole makes the stack singular: point by point, G infinite there
+    pole = complex(np.linalg.eigvals(np.diag([1.0, 2.0]))[0])
+    got = tz._transfer_functions(np.diag([1.0, 2.0]), np.ones(2), np.ones(2), 0.0, [pole, 3.0 + 0j])
+    assert got[0] == (complex(np.inf), 0.0) and got[1] == tz._transfer_function(np.diag([1.0, 2.0]), np.ones(2), np.ones(2), 0.0, 3.0 + 0j)
+    assert tz._transfer_function(np.diag([1.0, 2.0]), np.ones(2), np.ones(2), 0.0, 3.0 + 0j)[0] == pytest.approx(0.5 + 1.0)

@@ -52,6 +52,7 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import PurePosixPath
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -693,11 +694,22 @@ def _open_and_closed(data, U_des: float) -> pd.DataFrame:
     return c.merge(o, on="a_e [-]", suffixes=("_cl", "_ol"))
 
 
+class _CrossingRow(NamedTuple):
+    """A crossings table's row as :func:`aeroservo.stability.stable_up_to_from` reads it."""
+
+    U: float
+    kind: str
+    direction: str
+
+
 def _stable_from(boundaries: pd.DataFrame, crossings: pd.DataFrame, U_low: float) -> pd.Series:
     """Per a_e, the speed up to which the section is stable without interruption from ``U_low``
     (:func:`aeroservo.stability.stable_up_to_from`; ``U_low`` itself if unstable there)."""
-    rows = crossings.rename(columns={"U [-]": "U"})
-    by_a_e = {a: list(group.itertuples()) for a, group in rows.groupby("a_e [-]")}
+    # one pass over plain columns: per-group itertuples builds a namedtuple class per a_e (slow)
+    by_a_e: dict[float, list[_CrossingRow]] = {}
+    for a, U, kind, direction in zip(crossings["a_e [-]"].to_numpy(), crossings["U [-]"].to_numpy(),
+                                     crossings["kind"], crossings["direction"]):
+        by_a_e.setdefault(a, []).append(_CrossingRow(U, kind, direction))
     return pd.Series([stable_up_to_from(U_low, start, by_a_e.get(a, ()))
                       for a, start in zip(boundaries["a_e [-]"], boundaries["unstable_at_start"])],
                      index=boundaries.index)

@@ -33,7 +33,7 @@ from .cost_grid_kernel import cost_grid_from_coefficients
 from .models import check_airspeed, check_model
 from .riccati import RiccatiSolution, solve_riccati
 from .stability import SWEEP_POINTS, boundaries_table
-from .transmission_zeros import ChannelZeros, siso_zeros
+from .transmission_zeros import ChannelZeros, output_zeros
 
 __all__ = [
     "WEIGHTINGS",
@@ -50,6 +50,7 @@ __all__ = [
     "cost_grid",
     "weighted_coefficients",
     "channel_zeros",
+    "channels_zeros",
     "pole_zero_migration",
     "closed_loop_boundaries",
     "closed_loop_root_locus",
@@ -410,12 +411,28 @@ def channel_zeros(model, U: float, output: str) -> ChannelZeros:
     U : float
         Airspeed ``U/(b omega_h)`` [-].
     """
+    return channels_zeros(model, U, [output])[0]
+
+
+def channels_zeros(model, U: float, outputs) -> list[ChannelZeros]:
+    """:func:`channel_zeros` of several outputs at one airspeed, the work on ``A(U), B`` shared
+    (:func:`aeroservo.transmission_zeros.output_zeros`; each result as from its own call).
+
+    Parameters
+    ----------
+    model : Airfoil or Aircraft
+    U : float
+        Airspeed ``U/(b omega_h)`` [-].
+    outputs : sequence of str
+        State names of the model, one channel each.
+    """
     U = check_airspeed(U)
     cs = check_model(model).coefficients()
-    if output not in cs.state_names:
-        raise ValueError(f"invalid output = {output!r}: must be one of {list(cs.state_names)}")
-    c = np.eye(len(cs.state_names))[[cs.state_names.index(output)]]
-    return siso_zeros(cs.A(float(U)), cs.B, c)
+    bad = [o for o in outputs if o not in cs.state_names]
+    if bad:
+        raise ValueError(f"invalid output = {bad[0]!r}: must be one of {list(cs.state_names)}")
+    C = np.eye(len(cs.state_names))[[cs.state_names.index(o) for o in outputs]]
+    return output_zeros(cs.A(float(U)), cs.B, C)
 
 
 def pole_zero_migration(model, U_values, outputs) -> pd.DataFrame:
@@ -442,8 +459,7 @@ def pole_zero_migration(model, U_values, outputs) -> pd.DataFrame:
     for U in np.atleast_1d(check_airspeed(U_values, "U_values")):
         for lam in np.linalg.eigvals(cs.A(U)):
             rows.append((U, "pole", "", lam.real, lam.imag, True))
-        for out in outputs:
-            z = channel_zeros(model, U, out)
+        for out, z in zip(outputs, channels_zeros(model, U, outputs)):
             rows.extend((U, "zero", out, s.real, s.imag, bool(v)) for s, v in zip(z.zeros, z.verified))
     frame = pd.DataFrame(rows, columns=["U [-]", "kind", "channel", "real [1/s]", "imag [1/s]", "verified"])
     # The two members of a complex pair can differ in the last bits of their real parts, so that

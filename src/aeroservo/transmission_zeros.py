@@ -16,7 +16,7 @@ import scipy.linalg as sla
 
 from .matrix_checks import real_array, square_matrix
 
-__all__ = ["ChannelZeros", "siso_zeros"]
+__all__ = ["ChannelZeros", "siso_zeros", "output_zeros"]
 
 _EPS = np.finfo(float).eps
 
@@ -95,10 +95,18 @@ def _krylov_basis(A, v, tol):
     return Qb[:, :k]
 
 
-def _minimal_siso(A, b, c):
-    tol = A.shape[0] ** 2 * _EPS
-    V = _krylov_basis(A, b, tol)
-    A, b, c = V.T @ A @ V, V.T @ b, c @ V
+def _controllable_part(A, b):
+    """``(V, V^T A V, V^T b)``: the input's Krylov basis ``V`` and the controllable part."""
+    V = _krylov_basis(A, b, A.shape[0] ** 2 * _EPS)
+    return V, V.T @ A @ V, V.T @ b
+
+
+def _minimal_siso(controllable, c, n_full):
+    """The controllable and observable part ``(A, b, c)``: the observable part of ``controllable``
+    (:func:`_controllable_part` of a system of ``n_full`` states) seen through ``c``."""
+    tol = n_full ** 2 * _EPS
+    V, A, b = controllable
+    c = c @ V
     if A.shape[0]:
         W = _krylov_basis(A.T, c, tol)
         A, b, c = W.T @ A @ W, W.T @ b, c @ W
@@ -129,10 +137,11 @@ def _markov_relative_degree(A, b, c, d):
     return None, 0.0
 
 
-def _balance_siso(A, b, c):
-    """Diagonal similarity (powers of 2, exact) evening out row and column norms."""
+def _balance_input(A, b):
+    """Diagonal similarity (powers of 2, exact) evening out row and column norms: ``(A, b, scale)``
+    balanced (an output ``c`` becomes ``c * scale``)."""
     _, (scale, _) = sla.matrix_balance(A, permute=False, separate=True)
-    return A * (scale[None, :] / scale[:, None]), b / scale, c * scale
+    return A * (scale[None, :] / scale[:, None]), b / scale, scale
 
 
 def _zero_dynamics(A, b, c, d, r, markov):
@@ -160,9 +169,10 @@ def _zero_dynamics(A, b, c, d, r, markov):
     return np.linalg.eigvals(Z.T @ A_bar @ Z).astype(complex)
 
 
-def _output_and_noise(c, d, x):
-    """``c x + d`` and the rounding-error level of that dot product, for ``x = (sI - A)^-1 b``."""
-    noise = 10 * (x.shape[0] + 1) * _EPS * (np.abs(c) @ np.abs(x) + abs(d))
+def _output_and_noise(c, d, x, abs_c, abs_x):
+    """``c x + d`` and the rounding-error level of that dot product, for ``x = (sI - A)^-1 b``
+    (``abs_c``, ``abs_x``: their moduli)."""
+    noise = 10 * (x.shape[0] + 1) * _EPS * (abs_c @ abs_x + abs(d))
     return complex(c @ x + d), float(noise)
 
 
@@ -173,24 +183,26 @@ def _transfer_function(A, b, c, d, s):
         x = np.linalg.solve(s * np.eye(n) - A, b.astype(complex))
     except np.linalg.LinAlgError:  # s is exactly a pole
         return complex(np.inf), 0.0
-    return _output_and_noise(c, d, x)
+    return _output_and_noise(c, d, x, np.abs(c), np.abs(x))
 
 
 def _transfer_functions(A, b, c, d, points):
     """:func:`_transfer_function` at each of ``points``, with one stacked solve.
 
     A stacked ``numpy.linalg.solve`` calls the same LAPACK routine on each matrix as a single
-    one does, so the values are bit for bit those of the point-by-point loop, without its
-    per-call overhead. When one ``s`` is exactly a pole the stack is singular: then point by point.
+    one does, and the stack ``s I - A`` and the moduli are elementwise (``s`` times 0 or 1 is
+    exact), so the values are bit for bit those of the point-by-point loop, without its
+    per-call overhead; the dot products stay one per point, as BLAS sums them. When one ``s``
+    is exactly a pole the stack is singular: then point by point.
     """
     if not points:
         return []
-    eye = np.eye(A.shape[0])
     try:
-        X = np.linalg.solve(np.stack([s * eye - A for s in points]), b.astype(complex))
+        X = np.linalg.solve(np.asarray(points)[:, None, None] * np.eye(A.shape[0]) - A, b.astype(complex))
     except np.linalg.LinAlgError:
         return [_transfer_function(A, b, c, d, s) for s in points]
-    return [_output_and_noise(c, d, x) for x in X]
+    abs_c, abs_X = np.abs(c), np.abs(X)
+    return [_output_and_noise(c, d, x, abs_c, abs_x) for x, abs_x in zip(X, abs_X)]
 
 
 def siso_zeros(A, b, c, d=0.0, *, minimal=True, verify_tol=1e-2, match_rtol=1e-4, absurd_factor=1e6):
@@ -244,27 +256,86 @@ def siso_zeros(A, b, c, d=0.0, *, minimal=True, verify_tol=1e-2, match_rtol=1e-4
     ValueError
         For wrong shapes or non-finite entries.
     """
+    A, b = _checked_input(A, b)
+    c, d = _checked_output(c, d, A.shape[0])
+    return _channel_zeros(_input_part(A, b, minimal), c, d, verify_tol, match_rtol, absurd_factor)
+
+
+def output_zeros(A, b, C, d=0.0, *, minimal=True, verify_tol=1e-2, match_rtol=1e-4,
+                 absurd_factor=1e6) -> list[ChannelZeros]:
+    """:func:`siso_zeros` of each output ``C[k]`` of one input ``b``, the work on ``A, b`` shared.
+
+    The balancing depends on ``A`` only and the controllable part on ``A, b``, so they are
+    done once for all outputs; every channel's result is bit for bit that of its own
+    :func:`siso_zeros` call.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s].
+    b : array_like, shape (n,) or (n, 1)
+        Input vector [state units per second per input unit].
+    C : array_like, shape (k, n)
+        One output row per channel [output units per state unit].
+    d : float, optional
+        Feedthrough, shared by the channels [output units per input unit].
+    minimal, verify_tol, match_rtol, absurd_factor
+        As in :func:`siso_zeros`.
+
+    Returns
+    -------
+    list of ChannelZeros
+        One per row of ``C``, in order.
+    """
+    A, b = _checked_input(A, b)
+    C = real_array(C, "C")
+    if C.ndim != 2 or C.shape[1] != A.shape[0]:
+        raise ValueError(f"C must have shape (k, n) with n = {A.shape[0]}, got shape {C.shape}")
+    part = _input_part(A, b, minimal)
+    return [_channel_zeros(part, *_checked_output(c, d, A.shape[0]), verify_tol, match_rtol, absurd_factor)
+            for c in C]
+
+
+def _checked_input(A, b):
+    """``A`` (n, n) and ``b`` as shape (n,), validated."""
     A = square_matrix(A, "A")
     n_full = A.shape[0]
     b = real_array(b, "b")
     if b.shape not in ((n_full,), (n_full, 1)):
         raise ValueError(f"b must have shape (n,) or (n, 1) with n = {n_full}, got shape {b.shape}")
+    return A, b.reshape(n_full)
+
+
+def _checked_output(c, d, n_full):
+    """``c`` as shape (n,) and ``d`` as a float, validated."""
     c = real_array(c, "c")
     if c.shape not in ((n_full,), (1, n_full)):
         raise ValueError(f"c must have shape (n,) or (1, n) with n = {n_full}, got shape {c.shape}")
     d = real_array(d, "d")
     if d.size != 1:
         raise ValueError(f"d must be a scalar, got shape {d.shape}")
-    b, c, d = b.reshape(n_full), c.reshape(n_full), float(d.reshape(()))
+    return c.reshape(n_full), float(d.reshape(()))
 
+
+def _input_part(A, b, minimal):
+    """What every output channel of ``(A, b)`` shares: ``(A, b, scale)`` balanced and the
+    controllable part (:func:`_controllable_part`; None when ``minimal`` is False)."""
     # Balancing is exact (powers of 2) and changes no zero, but keeps the rank
-    # and Markov decisions and the QZ step well scaled.  The relative degree is
-    # decided here, before the orthogonal reduction adds rounding errors that
-    # the reduced matrices' norms no longer reflect.
-    A, b, c = _balance_siso(A, b, c)
+    # and Markov decisions and the QZ step well scaled.
+    A, b, scale = _balance_input(A, b)
+    return A, b, scale, (_controllable_part(A, b) if minimal else None)
+
+
+def _channel_zeros(part, c, d, verify_tol, match_rtol, absurd_factor) -> ChannelZeros:
+    """:func:`siso_zeros` of the output ``c, d`` of the shared :func:`_input_part` ``part``."""
+    A, b, scale, controllable = part
+    n_full, minimal = A.shape[0], controllable is not None
+    c = c * scale
+    # The relative degree is decided here, before the orthogonal reduction adds
+    # rounding errors that the reduced matrices' norms no longer reflect.
     r, _ = _markov_relative_degree(A, b, c, d)
     if minimal:
-        A, b, c = _minimal_siso(A, b, c)
+        A, b, c = _minimal_siso(controllable, c, n_full)
     n = A.shape[0]
     empty_c, empty_f = np.empty(0, dtype=complex), np.empty(0)
 
