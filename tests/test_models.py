@@ -215,6 +215,7 @@ def test_own_state_space_is_assembled_once_and_read_only(model, monkeypatch):
     calls = []
     assemble = models._assemble
     monkeypatch.setattr(models, "_assemble", lambda *a, **k: calls.append(1) or assemble(*a, **k))
+    monkeypatch.setattr(models, "_STATE_SPACES", type(models._STATE_SPACES)())  # none shared yet
     fresh = model.with_(a_e=-0.3)
     lqr_design(fresh, 6.0, X0={"alpha_e": 0.1})
     assert fresh.state_names and len(calls) == 1  # law, weighting, Q, X0 and the names share one
@@ -272,3 +273,22 @@ def test_mid_chord_plunge_makes_b_independent_of_the_structural_design(kind):
     h_dot = 3 if kind == "airfoil" else 5
     moving = [b[h_dot, 0] for b in B["shear_centre"][:3]]
     np.testing.assert_allclose(moving, [443.0136, 1000.9848, 3232.8697], rtol=1e-6)
+
+
+@pytest.mark.parametrize("model", [Airfoil(), Aircraft(tail_ratio=0.5)])
+def test_equal_models_share_one_assembly(model, monkeypatch):
+    import aeroservo.models as models
+
+    calls = []
+    assemble = models._assemble
+    monkeypatch.setattr(models, "_assemble", lambda *a, **k: calls.append(1) or assemble(*a, **k))
+    monkeypatch.setattr(models, "_STATE_SPACES", type(models._STATE_SPACES)())
+    first, again = model.with_(a_e=-0.3), model.with_(a_e=-0.3)
+    assert first is not again and first.coefficients() is again.coefficients() and len(calls) == 1
+    stepped = first.coefficients(a_e=-0.3 + 1e-30j)  # a complex step, shared among equal models too
+    assert again.coefficients(a_e=-0.3 + 1e-30j) is stepped and len(calls) == 2
+    # exact values: another a_e, or a zero of the other sign, is never the cached one
+    assert model.with_(a_e=-0.2999999999999999).coefficients() is not first.coefficients()
+    key = models._state_space_key
+    assert key(model.with_(a_e=0.0), ()) != key(model.with_(a_e=-0.0), ()) != key(model.with_(a_e=-0.0), (-0.0,))
+    assert key(object(), ()) is None and key(model, (np.array(0.3),)) is None  # not exact: not shared

@@ -17,6 +17,30 @@ def test_bialternate_sum_eigenvalues_are_pairwise_sums():
     assert np.abs(got[r] - want[c]).max() < 1e-10
 
 
+def test_bialternate_sum_is_its_definition_entry_by_entry_and_stacks():
+    # (2A o I)[(p,q),(r,s)] = a_pr d_qs + d_pr a_qs - a_ps d_qr - d_ps a_qr over p > q, r > s
+    rng = np.random.default_rng(3)
+    A = rng.normal(size=(5, 5))
+    pairs = list(zip(*np.tril_indices(5, -1)))
+    d = np.eye(5)
+    want = np.array([[A[p, r] * d[q, s] + d[p, r] * A[q, s] - A[p, s] * d[q, r] - d[p, s] * A[q, r]
+                      for r, s in pairs] for p, q in pairs])
+    assert np.array_equal(bialternate_sum(A), want)
+    stack = rng.normal(size=(3, 5, 5))
+    assert np.array_equal(bialternate_sum(stack), np.stack([bialternate_sum(M) for M in stack]))
+    assert bialternate_sum(np.ones((1, 1))).shape == (0, 0)
+
+
+def test_stacked_eigvals_equal_one_call_per_matrix():
+    # stability_boundaries screens its candidates with one stacked eigvals: that must be the
+    # same LAPACK result per matrix as one call each, bit for bit, on this machine
+    cs = Aircraft(tail_ratio=0.5).coefficients()
+    speeds = [0.5, 3.0, 7.25, 11.0]
+    stacked = np.linalg.eigvals(np.stack([cs.A0 + U * cs.A1 + U * U * cs.A2 for U in speeds]))
+    for U, ev in zip(speeds, stacked):
+        assert np.array_equal(ev, np.linalg.eigvals(cs.A0 + U * cs.A1 + U * U * cs.A2).astype(complex))
+
+
 def test_hodges_pierce_divergence_is_sqrt_8():
     # Hodges & Pierce, Introduction to Structural Dynamics and Aeroelasticity, sec. 5.2 example
     omega_theta = 100.0

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numbers
 from collections import OrderedDict
-from dataclasses import dataclass, field, fields, is_dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -295,43 +295,44 @@ def _check_real(key: str, value) -> None:
     _check(is_real and bool(np.isfinite(value)), key, value, "a finite real number")
 
 
-#: Own state spaces of the models built so far, by :func:`_value_key`, newest last. One candidate
-#: of the search builds 271 models of 94 distinct values (issue 16); equal values share one
-#: assembly. Bounded so a long search does not grow it.
-_OWN_STATE_SPACES: OrderedDict = OrderedDict()
-_OWN_STATE_SPACES_SIZE = 1024
+#: State spaces assembled so far, by :func:`_state_space_key` of the model and the arguments of its
+#: ``coefficients``, newest last. One candidate of the search builds 271 models of 94 distinct
+#: values and asks for 84 complex-stepped or moved state spaces of 31 (issue 16); equal values
+#: share one assembly. Bounded so a long search does not grow it.
+_STATE_SPACES: OrderedDict = OrderedDict()
+_STATE_SPACES_SIZE = 1024
 
 
-def _value_key(value):
-    """An exact, hashable key of a model's value (floats by their bits, so -0.0 != 0.0), or None.
+def _state_space_key(model, arguments: tuple):
+    """An exact key of a model's value and its ``coefficients`` arguments, or None (not shared).
 
-    None for a value of a type it does not know, which is then not shared.
+    The dataclass ``repr``: a float by its shortest round-trip text, which is exact (-0.0 and 0.0
+    differ, so do 1 and 1.0), names as text. Only for this module's model types holding a plain
+    :class:`WagnerApproximation` and plain-number arguments, whose repr is complete and exact
+    (an array's is rounded); 30 times cheaper than walking the fields.
     """
-    if isinstance(value, (bool, str, int, type(None))):
-        return type(value).__name__, value
-    if isinstance(value, (float, np.floating)):
-        return type(value).__name__, float(value).hex()
-    if isinstance(value, (tuple, list)):
-        parts = tuple(_value_key(v) for v in value)
-        return None if None in parts else (type(value).__name__, parts)
-    if is_dataclass(value) and not isinstance(value, type):
-        parts = tuple(_value_key(getattr(value, f.name)) for f in fields(value))
-        return None if None in parts else (type(value).__module__, type(value).__qualname__, parts)
-    return None
+    airfoil = getattr(model, "airfoil", model)
+    wagner = getattr(airfoil, "wagner", None)
+    plain = (type(model) in (Airfoil, Aircraft) and type(airfoil) is Airfoil
+             and type(wagner) is WagnerApproximation
+             and all(type(v) in (float, int) for v in (*wagner.amplitudes, *wagner.lags))
+             and all(type(a) in (float, int, complex, np.float64, np.complex128) for a in arguments))
+    return repr((model, arguments)) if plain else None
 
 
-def _shared_own_state_space(model, assemble) -> PolynomialStateSpace:
-    """``assemble()`` made read-only, or the copy already made for an equal model (:data:`_OWN_STATE_SPACES`)."""
-    key = _value_key(model)
-    if key is None:
-        return assemble().read_only()
-    shared = _OWN_STATE_SPACES.get(key)
+def _shared_state_space(model, arguments: tuple, assemble) -> PolynomialStateSpace:
+    """``assemble()`` made read-only, or the copy already made for an equal model and equal
+    ``coefficients`` arguments (:data:`_STATE_SPACES`)."""
+    key = _state_space_key(model, arguments)
+    if key is None:  # not shared: the own state space read-only as always, others as assembled
+        return assemble() if arguments else assemble().read_only()
+    shared = _STATE_SPACES.get(key)
     if shared is None:
-        shared = _OWN_STATE_SPACES[key] = assemble().read_only()
-        if len(_OWN_STATE_SPACES) > _OWN_STATE_SPACES_SIZE:
-            _OWN_STATE_SPACES.popitem(last=False)
+        shared = _STATE_SPACES[key] = assemble().read_only()
+        if len(_STATE_SPACES) > _STATE_SPACES_SIZE:
+            _STATE_SPACES.popitem(last=False)
     else:
-        _OWN_STATE_SPACES.move_to_end(key)
+        _STATE_SPACES.move_to_end(key)
     return shared
 
 
@@ -591,18 +592,19 @@ class Airfoil:
     def coefficients(self, a_e=None) -> PolynomialStateSpace:
         """State space as a polynomial in airspeed (``a_e`` may be complex for complex-step).
 
-        Without arguments the model's own state space, assembled once and shared (read-only).
+        Without arguments the model's own state space, assembled once and shared (read-only);
+        with numbers as arguments also shared, read-only, among equal models.
         """
         if a_e is None:
             return self._own_coefficients
-        return self._assembled(a_e)
+        return _shared_state_space(self, (a_e,), lambda: self._assembled(a_e))
 
     @cached_property
     def _own_coefficients(self) -> PolynomialStateSpace:
         # cached_property writes to the instance __dict__, which a frozen dataclass allows;
         # replace() builds a new instance, so a changed model never sees a stale cache; an equal
         # model's assembly is reused (read-only, keyed by exact value)
-        return _shared_own_state_space(self, lambda: self._assembled(self.a_e))
+        return _shared_state_space(self, (), lambda: self._assembled(self.a_e))
 
     def _assembled(self, a_e) -> PolynomialStateSpace:
         wing = _wing_surface(self, a_e, np.eye(3))
@@ -784,15 +786,17 @@ class Aircraft:
     def coefficients(self, a_e=None, x_bar=None) -> PolynomialStateSpace:
         """State space as a polynomial in airspeed (``a_e``, ``x_bar`` may be complex).
 
-        Without arguments the model's own state space, assembled once and shared (read-only).
+        Without arguments the model's own state space, assembled once and shared (read-only);
+        with numbers as arguments also shared, read-only, among equal models.
         """
         if a_e is None and x_bar is None:
             return self._own_coefficients
-        return self._assembled(self.a_e if a_e is None else a_e, self.x_bar if x_bar is None else x_bar)
+        a_e, x_bar = self.a_e if a_e is None else a_e, self.x_bar if x_bar is None else x_bar
+        return _shared_state_space(self, (a_e, x_bar), lambda: self._assembled(a_e, x_bar))
 
     @cached_property
     def _own_coefficients(self) -> PolynomialStateSpace:
-        return _shared_own_state_space(self, lambda: self._assembled(self.a_e, self.x_bar))  # see Airfoil's
+        return _shared_state_space(self, (), lambda: self._assembled(self.a_e, self.x_bar))  # see Airfoil's
 
     def _assembled(self, a_e, x_bar) -> PolynomialStateSpace:
         af = self.airfoil

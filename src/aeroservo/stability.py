@@ -14,6 +14,7 @@ cross-checked against the count of unstable eigenvalues on a sweep.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -152,11 +153,24 @@ def bialternate_sum(A: np.ndarray) -> np.ndarray:
     """
     A = np.asarray(A)
     n = A.shape[-1]
+    PR, QS, PS, QR, eye_QS, eye_PR, eye_QR, eye_PS = _bialternate_terms(n)
+    flat = A.reshape(*A.shape[:-2], n * n)
+    return (flat[..., PR] * eye_QS + eye_PR * flat[..., QS]
+            - flat[..., PS] * eye_QR - eye_PS * flat[..., QR])
+
+
+@lru_cache(maxsize=None)
+def _bialternate_terms(n):
+    """Flat indices of the entries ``(P, R), (Q, S), (P, S), (Q, R)`` of an n x n matrix that
+    :func:`bialternate_sum` combines, and the identity's entries there (read-only; the same
+    for every matrix of that size, so built once)."""
     p, q = np.tril_indices(n, -1)
     P, Q, R, S = p[:, None], q[:, None], p[None, :], q[None, :]
     eye = np.eye(n)
-    return (A[..., P, R] * eye[Q, S] + eye[P, R] * A[..., Q, S]
-            - A[..., P, S] * eye[Q, R] - eye[P, S] * A[..., Q, R])
+    terms = (P * n + R, Q * n + S, P * n + S, Q * n + R, eye[Q, S], eye[P, R], eye[Q, R], eye[P, S])
+    for t in terms:
+        t.setflags(write=False)
+    return terms
 
 
 def _quadratic_real_roots(M0, M1, M2, U_max, imag_tol=1e-6):
@@ -166,9 +180,10 @@ def _quadratic_real_roots(M0, M1, M2, U_max, imag_tol=1e-6):
     unsprung body pitch) have zero eigenvalues, which show up as roots of order 1e-20.
     """
     m = M0.shape[0]
-    Z, I = np.zeros((m, m)), np.eye(m)
-    L = np.block([[Z, I], [-M0, -M1]])
-    R = np.block([[I, Z], [Z, M2]])
+    # L = [[0, I], [-M0, -M1]], R = [[I, 0], [0, M2]], filled in place (np.block's overhead)
+    L, R = np.zeros((2 * m, 2 * m)), np.zeros((2 * m, 2 * m))
+    L[:m, m:] = R[:m, :m] = np.eye(m)
+    L[m:, :m], L[m:, m:], R[m:, m:] = -M0, -M1, M2
     lam = linalg.eigvals(L, R)
     lam = lam[np.isfinite(lam)]
     scale = np.maximum(1.0, np.abs(lam))
@@ -197,10 +212,18 @@ def _matrix_scale(A0, A1, A2):
 
 
 def _tracked_real_part(coeffs_A, target):
-    """Real part of the eigenvalue of A(U) nearest ``target`` (continuous near a simple crossing)."""
+    """Real part of the eigenvalue of A(U) nearest ``target`` (continuous near a simple crossing).
+
+    Each speed's eigenvalues are computed once: brentq evaluates the bracket's ends again, and
+    the polished root is usually its last point.
+    """
+    seen = {}
+
     def g(U):
-        ev = np.linalg.eigvals(coeffs_A(U))
-        return ev[np.argmin(np.abs(ev - target))]
+        if U not in seen:
+            ev = np.linalg.eigvals(coeffs_A(U))
+            seen[U] = ev[np.argmin(np.abs(ev - target))]
+        return seen[U]
     return g
 
 
@@ -281,9 +304,10 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
 
     scale = _matrix_scale(A0, A1, A2)
     crossings: list[Crossing] = []
-    for U_c, kind in candidates:
+    # every candidate's spectrum from one stacked eigvals (the same LAPACK call per matrix)
+    spectra = np.linalg.eigvals(np.stack([A_of_U(U_c) for U_c, _ in candidates])) if candidates else ()
+    for (U_c, kind), ev in zip(candidates, spectra):
         norm = scale(U_c)
-        ev = np.linalg.eigvals(A_of_U(U_c))
         if kind == "divergence":
             near = ev[np.abs(ev.imag) <= 1e-8 * norm]
         else:
