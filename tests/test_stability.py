@@ -31,7 +31,7 @@ def test_bialternate_sum_is_its_definition_entry_by_entry_and_stacks():
     assert bialternate_sum(np.ones((1, 1))).shape == (0, 0)
 
 
-def test_stacked_eigvals_equal_one_call_per_matrix():
+def test_stacked_eigvals_and_norms_equal_one_call_per_matrix():
     # stability_boundaries screens its candidates with one stacked eigvals: that must be the
     # same LAPACK result per matrix as one call each, bit for bit, on this machine
     cs = Aircraft(tail_ratio=0.5).coefficients()
@@ -39,6 +39,9 @@ def test_stacked_eigvals_equal_one_call_per_matrix():
     stacked = np.linalg.eigvals(np.stack([cs.A0 + U * cs.A1 + U * U * cs.A2 for U in speeds]))
     for U, ev in zip(speeds, stacked):
         assert np.array_equal(ev, np.linalg.eigvals(cs.A0 + U * cs.A1 + U * U * cs.A2).astype(complex))
+    # and the matrix scale's three 2-norms from one stacked SVD, as one norm each
+    norms = np.linalg.norm(np.stack([cs.A0, cs.A1, cs.A2]), 2, axis=(1, 2))
+    assert list(norms) == [np.linalg.norm(M, 2) for M in (cs.A0, cs.A1, cs.A2)]
 
 
 def test_hodges_pierce_divergence_is_sqrt_8():

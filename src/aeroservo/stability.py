@@ -201,9 +201,9 @@ def _matrix_scale(A0, A1, A2):
 
     The scale of the eigenvalues' rounding error; it grows like U**2, so tolerances taken at
     U_max would hide every mode whose real part is small at lower speeds. The three norms are
-    taken once, here.
+    taken once, here, by one stacked SVD (the same LAPACK call per matrix as one norm each).
     """
-    n0, n1, n2 = (np.linalg.norm(M, 2) for M in (A0, A1, A2))
+    n0, n1, n2 = np.linalg.norm(np.stack([A0, A1, A2]), 2, axis=(1, 2))
 
     def scale(U):
         U = np.asarray(U, dtype=float)
