@@ -3,7 +3,8 @@
 One candidate = :func:`aeroservo.search.claims_evaluator` at ``"full"`` on the configuration a
 search chunk job builds (:func:`aeroservo.search.candidate_config`: ``workflow/config/config.yaml``
 with the search's ``reconstruction_search.grids`` and the default's values). Run it with one BLAS
-thread (``OPENBLAS_NUM_THREADS=1``), as each search worker runs. The goal (issue 16): 1,024
+thread (``OPENBLAS_NUM_THREADS=1``), as each search worker runs; ``--profile`` profiles after
+the warm-up, so without first imports. The goal (issue 16): 1,024
 candidates, every one fully scored, in <= 15 min wall on 2 cores, i.e. <= ~1.7 s CPU each.
 
 Run from the repository root::
@@ -21,6 +22,20 @@ the profiler's overhead and 0.9 s of first imports): stability_boundaries 1.6 s 
 companion-form generalised eigenproblems 0.45 s, the root polishing's single eigvals 0.55 s; the
 cross-check sweep is already one stacked eigvals), the pole-zero tables' transmission zeros 0.7 s,
 the tailoring runs' evaluations 0.65 s, model assembly 0.3 s.
+
+Issue 16's speed pass (8951be0 against dfa2be4, every table bit for bit the same), measured at a
+load average of 5-6, so CPU times 2-2.5 times the quiet ones; ``--sobol 8`` alternating with
+dfa2be4 (``PYTHONPATH`` at a copy of its ``src``) in the same window: mean 3.09 -> 2.64 and
+2.81 -> 2.13 s CPU (ratio 0.85, 0.76); ``--sobol 4``: 3.07 -> 2.24, 2.58 -> 1.99 (0.73, 0.77).
+Candidates with the minimal lag states (~1.5 s at this load) gain 15-40 %, those with Roger's
+(~3.5 s: flutter pencils 2.5 times larger, their QZ half of the time) 12-30 %.
+What went: 271 model assemblies per candidate to 94 (equal models share one), the zeros'
+ring points one stacked solve per channel and their balancing and controllable part one per
+airspeed, the candidates' spectra and the scale's norms one stacked call each, polishing each
+speed's spectrum once, the Fig. 6 envelope claims' per-a_e itertuples. What is left is LAPACK:
+the divergence and flutter pencils' QZ (``scipy.linalg.eigvals(L, R)``, 442 calls), the
+cross-check sweeps' and polishing's ``eigvals`` and the cost grids' Hamiltonian ``eig``, about
+60 % of a candidate; none can change without changing the numbers' last bits.
 """
 from __future__ import annotations
 
@@ -58,6 +73,7 @@ def main():
     args = parser.parse_args()
     config = yaml.safe_load(CONFIG.read_text())
     configs = candidate_configs(config, args.sobol)
+    search.claims_evaluator(configs[0][1], "full")  # warm-up: imports and caches
     if args.profile:
         profile = cProfile.Profile()
         profile.enable()
@@ -67,7 +83,6 @@ def main():
         pstats.Stats(profile).sort_stats("cumulative").print_stats(args.profile)
         pstats.Stats(profile).sort_stats("tottime").print_stats(args.profile)
         return
-    search.claims_evaluator(configs[0][1], "full")  # warm-up: imports and caches
     total = 0.0
     for name, c in configs:
         best = float("inf")
