@@ -134,6 +134,23 @@ def test_channel_zeros_make_the_transfer_function_vanish(output):
         channel_zeros(ac, 6.0, "lift")
 
 
+def test_channels_zeros_are_each_outputs_channel_zeros_exactly():
+    # the pole-zero tables take all outputs of one airspeed together (shared balancing and
+    # controllable part): each channel bit for bit as from its own call, on this machine
+    from aeroservo.control import channels_zeros
+    from aeroservo.transmission_zeros import siso_zeros
+
+    ac = Aircraft(tail_ratio=0.5)
+    outputs = ["theta", "h", "alpha_e"]
+    A, B, _ = ac.state_space(4.5)
+    for out, got in zip(outputs, channels_zeros(ac, 4.5, outputs)):
+        alone = siso_zeros(A, B, np.eye(A.shape[0])[ac.state_names.index(out)])
+        for name in ("zeros", "verified", "residual", "cross_check_error", "dropped"):
+            assert np.array_equal(getattr(got, name), getattr(alone, name)), (out, name)
+    with pytest.raises(ValueError, match="'lift'"):
+        channels_zeros(ac, 4.5, ["theta", "lift"])
+
+
 def test_pole_zero_migration_table():
     frame = pole_zero_migration(Airfoil(), [4.0, 6.0], ["h", "alpha_e"])
     assert set(frame["kind"]) == {"pole", "zero"}
