@@ -30,9 +30,11 @@ dfa2be4 (``PYTHONPATH`` at a copy of its ``src``) in the same window: mean 3.09 
 Candidates with the minimal lag states (~1.5 s at this load) gain 15-40 %, those with Roger's
 (~3.5 s: flutter pencils 2.5 times larger, their QZ half of the time) 12-30 %. At load ~1
 (12:40 UTC, same way): ``--sobol 8`` 1.84 -> 1.53 and 1.79 -> 1.54 s (0.83, 0.86; minimal
-candidates ~1.13 -> ~0.88 s, Roger's ~2.55 -> ~2.2 s), the default ``--repeat 3`` 1.15 -> 0.88
-and 1.11 -> 0.87 s (0.76, 0.78). The committed search's 1.09 s per candidate times these
-ratios: ~0.9 s, the whole search ~17 min on 2 free cores (an estimate, not a measured run).
+candidates ~1.13 -> ~0.88 s, Roger's ~2.55 -> ~2.2 s; without s0000, which the warm-up has
+run: 1.74 -> 1.46, 0.84), the default ``--repeat 3`` 1.15 -> 0.88 and 1.11 -> 0.87 s (0.76,
+0.78; flattered: every model of a repeat is already assembled, as within a candidate only in
+the search). The committed search's 1.09 s per candidate times the Sobol ratios: ~0.9 s, the
+whole search ~17 min on 2 free cores (an estimate, not a measured run).
 What went: 271 model assemblies per candidate to 94 (equal models share one), the zeros'
 ring points one stacked solve per channel and their balancing and controllable part one per
 airspeed, the candidates' spectra and the scale's norms one stacked call each, polishing each
