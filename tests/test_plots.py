@@ -430,7 +430,7 @@ def _other_figures():
                                         search_score_by_dimension_plot)
     sweep = _reference("assumption_sweep", dtype={"value": str}, keep_default_na=False, na_values=[""])
     edges = [("cost_grid", "figures_paper"), ("airfoil_tailoring", "figures_paper"), ("figures_paper", "report"),
-             ("assumption_variants_1of2", "assumption_sweep"), ("assumption_sweep", "report")]
+             ("assumption_variants", "assumption_sweep"), ("assumption_sweep", "report")]
     shown = lambda c: list(c.loc[c["stage"] == "full", "candidate"].head(5)) + ["default"]  # noqa: E731
     return {
         "fig01": lambda: aircraft_schematic_plot(Aircraft()),

@@ -93,6 +93,15 @@ def test_rule_graph_edges_are_read_from_snakemakes_dot_text():
         edges_from_dot(DOT.replace("3 -> 0", "7 -> 0"))
 
 
+def test_rule_graph_is_the_same_for_any_number_of_variant_shares():
+    def shares(n):  # assumption_variants defined once per core: n nodes between 2 and 3
+        nodes = "".join(f'    {4 + k}[label = "assumption_variants_{k + 1}of{n}"];\n' for k in range(n))
+        edges = "".join(f"    2 -> {4 + k}\n    {4 + k} -> 3\n" for k in range(n))
+        return DOT.replace("    1 -> 0", nodes + edges + "    1 -> 0")
+    assert edges_from_dot(shares(1)) == edges_from_dot(shares(2)) == edges_from_dot(shares(5))
+    assert ("assumption_variants", "report") in edges_from_dot(shares(2))
+
+
 def test_layered_layout_puts_every_edge_forward_whatever_the_edge_order():
     edges = edges_from_dot(DOT)
     layout = layered_layout(edges)

@@ -16,10 +16,15 @@ __all__ = ["edges_from_dot", "layered_layout", "rule_graph_plot"]
 
 _NODE = re.compile(r"^\s*(\d+)\s*\[\s*label\s*=\s*\"([^\"]+)\"", re.M)
 _EDGE = re.compile(r"^\s*(\d+)\s*->\s*(\d+)", re.M)
+# one rule defined once per share of its work (``assumption_variants_1of2``, as many as the run's
+# cores): one node, so the graph is the same whatever core count built it
+_SHARE = re.compile(r"_\d+of\d+$")
 
 
 def edges_from_dot(dot: str) -> list[tuple[str, str]]:
     """The ``(upstream rule, downstream rule)`` pairs of a ``snakemake --rulegraph`` dot text, sorted.
+
+    The rules of one job's shares (``<name>_<k>of<n>``) are one rule, ``<name>``.
 
     Parameters
     ----------
@@ -31,7 +36,7 @@ def edges_from_dot(dot: str) -> list[tuple[str, str]]:
     ValueError
         If the text declares no rule, or an edge names an undeclared node.
     """
-    labels = dict(_NODE.findall(dot))
+    labels = {node: _SHARE.sub("", label) for node, label in _NODE.findall(dot)}
     if not labels:
         raise ValueError("no rule found in the rule graph text (expected `snakemake --rulegraph` dot output)")
     try:
