@@ -324,7 +324,9 @@ def src(*names):
         if name not in seen:
             seen.add(name)
             todo.extend(_imports(name))
-    files = [f"{m}.py" for m in seen] + [data for m in seen for data in DATA_FILES.get(m, ())]
+    files = [f"{m}.py" for m in seen] + [
+        data for m in seen for data in DATA_FILES.get(m, ())
+    ]
     return sorted(str((SRC_PACKAGE / f).relative_to(ROOT)) for f in files)
 
 
