@@ -34,8 +34,8 @@ candidates ~1.13 -> ~0.88 s, Roger's ~2.55 -> ~2.2 s; without s0000, which the w
 run: 1.74 -> 1.46, 0.84), the default ``--repeat 3`` 1.15 -> 0.88 and 1.11 -> 0.87 s (0.76,
 0.78; flattered: every model of a repeat is already assembled, as within a candidate only in
 the search). The whole first seed, measured on 9794ccf (1,024 candidates and the default, 2 free
-cores): 16.0 min wall, 1.82 s of CPU per candidate (workflow/README.md, "The reconstruction
-search"; the committed run's 1.09 s was read from Snakemake's benchmark ``cpu_time``, which
+cores): 16.0 min wall, 1.82 s of CPU per candidate (the search section of workflow/README.md;
+the committed run's 1.09 s was read from Snakemake's benchmark ``cpu_time``, which
 stops counting at its sampler's last tick).
 What went: 271 model assemblies per candidate to 94 (equal models share one), the zeros'
 ring points one stacked solve per channel and their balancing and controllable part one per
