@@ -528,3 +528,14 @@ def test_cell_ink_contrasts_with_the_cell():
     assert style.ink_on((0.0, 0.0, 0.0, 1.0)) == "white" and style.ink_on((1.0, 1.0, 1.0, 1.0)) == "black"
     assert style.ink_on((0.4, 0.0, 0.12)) == "white"  # RdBu_r's dark red end
     assert style.ink_on((0.96, 0.96, 0.96)) == "black"  # its white middle
+
+
+def test_saved_pdfs_embed_truetype_fonts_and_are_byte_identical(tmp_path):
+    from aeroservo.workflow.adapter import save_figure
+    fig = _PIPELINE["fig04"]()
+    pdfs = []
+    for k in range(2):
+        save_figure(fig, tmp_path / f"f{k}.png", tmp_path / f"f{k}.pdf")
+        pdfs.append((tmp_path / f"f{k}.pdf").read_bytes())
+    assert pdfs[0] == pdfs[1]
+    assert b"/FontFile2" in pdfs[0] and b"/Type3" not in pdfs[0]  # TrueType (Type 42), as journals ask

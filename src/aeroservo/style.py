@@ -14,7 +14,7 @@ import re
 import matplotlib.style
 from matplotlib.figure import Figure
 
-__all__ = ["STYLE", "WIDTHS", "ID_FONT", "figure_size", "styled", "fit_titles", "legend_below", "ink_on"]
+__all__ = ["STYLE", "WIDTHS", "ID_FONT", "SAVE_RC", "figure_size", "styled", "fit_titles", "legend_below", "ink_on"]
 
 #: The style file, inside the installed package.
 STYLE = importlib.resources.files(__package__) / "aeroservo.mplstyle"
@@ -22,6 +22,10 @@ STYLE = importlib.resources.files(__package__) / "aeroservo.mplstyle"
 #: The font family of identifiers a reader looks up as typed (claim ids): shown literally, never
 #: in notation, so "fig07_final_a_e" reads as it does in ``results/claims.csv``.
 ID_FONT = "monospace"
+
+#: The settings read only when a figure is saved (so not in :data:`STYLE`, which a figure is drawn
+#: in): fonts embedded in the PDF as TrueType (Type 42), which journals ask for, not Type 3.
+SAVE_RC = {"pdf.fonttype": 42}
 
 #: Figure widths [in] of J. Aircraft (AIAA): one column, and the full page (two columns).
 WIDTHS = {"column": 3.5, "page": 7.0}

@@ -104,9 +104,16 @@ def copy_file(source, path) -> None:
 
 
 def save_figure(fig, png, pdf, dpi: int = 150) -> None:
-    """Save a Figure as PNG and PDF without timestamps, so rebuilds are byte-identical."""
-    _replace_atomically(png, lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None}))
-    _replace_atomically(pdf, lambda tmp: fig.savefig(tmp, format="pdf", metadata={"CreationDate": None, "Creator": None, "Producer": None}))
+    """Save a Figure as PNG and PDF without timestamps, so rebuilds are byte-identical, with the
+    save-time settings of the figure style (:data:`aeroservo.style.SAVE_RC`)."""
+    import matplotlib
+
+    from aeroservo.style import SAVE_RC
+
+    with matplotlib.rc_context(SAVE_RC):
+        _replace_atomically(png, lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None}))
+        _replace_atomically(pdf, lambda tmp: fig.savefig(
+            tmp, format="pdf", metadata={"CreationDate": None, "Creator": None, "Producer": None}))
 
 
 # ---------------------------------------------------------------------------------------------
