@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import numbers
 from collections import OrderedDict
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
@@ -46,6 +47,7 @@ __all__ = [
     "check_airspeed",
     "DesignRange",
     "design_ranges",
+    "check_design",
 ]
 
 #: ``"fixed_stiffness"``: K_alpha stays the reference section's as a_e moves (mass and stiffness
@@ -826,3 +828,47 @@ class Aircraft:
     @property
     def state_names(self) -> tuple[str, ...]:
         return self.coefficients().state_names
+
+
+def check_design(model, design: Mapping) -> dict:
+    """Return ``design`` as floats, checked against the model's design parameters and ranges.
+
+    Parameters
+    ----------
+    model : Airfoil, Aircraft or model-like object
+        Its :func:`aeroservo.models.design_ranges` name the parameters and their ranges.
+    design : mapping of str to float
+        Parameter values [each parameter's unit].
+
+    Returns
+    -------
+    dict of str to float
+
+    Raises
+    ------
+    ValueError
+        Naming the unknown, missing or out-of-range parameter and its valid range.
+    """
+    if not isinstance(design, Mapping):
+        raise ValueError(f"invalid design = {design!r}: must be a mapping of parameter name to value")
+    ranges = design_ranges(model)
+    kind = type(model).__name__
+    unknown = [k for k in design if k not in ranges]
+    if unknown:
+        raise ValueError(f"invalid design keys {unknown}: a {kind} design has {list(ranges)}")
+    required = [k for k, r in ranges.items() if r.required]
+    missing = [k for k in required if k not in design]
+    if missing:
+        raise ValueError(f"design is missing {missing}: a {kind} design needs {required}")
+    out = {}
+    for k, v in design.items():
+        try:
+            value = float(v)
+        except (TypeError, ValueError):
+            raise ValueError(f"invalid design {k} = {v!r}: must be a finite number") from None
+        if not np.isfinite(value):
+            raise ValueError(f"invalid design {k} = {v!r}: must be a finite number")
+        if not ranges[k].contains(value):
+            raise ValueError(f"invalid design {k} = {v!r}: must be {ranges[k].describe()}")
+        out[k] = value
+    return out

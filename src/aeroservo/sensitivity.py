@@ -51,9 +51,9 @@ from scipy.sparse.csgraph import connected_components
 
 from .control import design_weights, weighting_transform
 from .lqr_status import is_usable_lqr_status
-from .models import design_ranges
+from .models import check_design
 from .riccati import solve_riccati
-from .stability import KS_SETS, ks_members, stability_index
+from .stability import KS_SETS, TIME_UNITS, ks_members, stability_index
 
 __all__ = [
     "check_design",
@@ -82,7 +82,6 @@ __all__ = [
 _STRUCTURAL = ("a_e", "x_bar")
 
 #: Time units in which eigenvalues, F_s and its derivatives are reported.
-TIME_UNITS = ("seconds", "omega_h")
 
 #: ``"ok"``: F and gradient valid. ``"defective_eigenvalue"``: F valid, gradient NaN (an eigenvalue
 #: carrying weight in the KS sum is repeated or nearly defective, so it is not differentiable).
@@ -260,50 +259,6 @@ class LawSensitivity:
 # --------------------------------------------------------------------------------------------
 # Validation
 # --------------------------------------------------------------------------------------------
-
-
-def check_design(model, design: Mapping) -> dict:
-    """Return ``design`` as floats, checked against the model's design parameters and ranges.
-
-    Parameters
-    ----------
-    model : Airfoil, Aircraft or model-like object
-        Its :func:`aeroservo.models.design_ranges` name the parameters and their ranges.
-    design : mapping of str to float
-        Parameter values [each parameter's unit].
-
-    Returns
-    -------
-    dict of str to float
-
-    Raises
-    ------
-    ValueError
-        Naming the unknown, missing or out-of-range parameter and its valid range.
-    """
-    if not isinstance(design, Mapping):
-        raise ValueError(f"invalid design = {design!r}: must be a mapping of parameter name to value")
-    ranges = design_ranges(model)
-    kind = type(model).__name__
-    unknown = [k for k in design if k not in ranges]
-    if unknown:
-        raise ValueError(f"invalid design keys {unknown}: a {kind} design has {list(ranges)}")
-    required = [k for k, r in ranges.items() if r.required]
-    missing = [k for k in required if k not in design]
-    if missing:
-        raise ValueError(f"design is missing {missing}: a {kind} design needs {required}")
-    out = {}
-    for k, v in design.items():
-        try:
-            value = float(v)
-        except (TypeError, ValueError):
-            raise ValueError(f"invalid design {k} = {v!r}: must be a finite number") from None
-        if not np.isfinite(value):
-            raise ValueError(f"invalid design {k} = {v!r}: must be a finite number")
-        if not ranges[k].contains(value):
-            raise ValueError(f"invalid design {k} = {v!r}: must be {ranges[k].describe()}")
-        out[k] = value
-    return out
 
 
 def _validate_common(time_unit, rho, ks_set="all_eigenvalues"):

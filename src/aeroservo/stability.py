@@ -30,6 +30,7 @@ __all__ = [
     "stable_up_to_from",
     "bialternate_sum",
     "KS_SETS",
+    "TIME_UNITS",
     "ks_members",
     "stability_index",
     "boundaries_table",
@@ -348,6 +349,8 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
 #: Which eigenvalues the KS index of Eq. 15 sums over (assumption ``ks_set``, paper/model.md §16.17):
 #: every eigenvalue, or each conjugate pair once (and each real eigenvalue once).
 KS_SETS = ("all_eigenvalues", "pairs_once")
+#: Time units of the stability index F_s: eigenvalues in 1/s, or per omega_h t.
+TIME_UNITS = ("seconds", "omega_h")
 
 
 def ks_members(eigenvalues, ks_set: str = "all_eigenvalues") -> np.ndarray:
