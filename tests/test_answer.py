@@ -14,6 +14,7 @@ import yaml
 from matplotlib.figure import Figure
 
 from aeroservo import answer, evaluation, plots, search, supported
+from aeroservo.cases import Case
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
@@ -164,21 +165,19 @@ def answer_tables():
     other = copy.deepcopy(base)
     other["tailoring"]["airfoil"]["settings"]["move_limits"]["a_e"] = 0.04
     other["tailoring"]["aircraft"]["settings"]["move_limits"]["a_e"] = 0.04
-    configs = {"default": base, "s0007": other}
-    return configs, {**answer.airfoil_answer(configs, ["default", "s0007"]),
-                     **answer.aircraft_answer(configs, ["default", "s0007"])}
+    cases = {"default": Case.from_config(base), "s0007": Case.from_config(other)}
+    return cases, {**answer.airfoil_answer(cases, ["default", "s0007"]),
+                   **answer.aircraft_answer(cases, ["default", "s0007"])}
 
 
 def test_the_answer_tables_hold_each_candidate_as_its_own_run(answer_tables):
-    configs, tables = answer_tables
+    cases, tables = answer_tables
     assert set(tables) == set(answer.ANSWER_TABLES.values())
     for table in tables.values():
         assert table.columns[0] == "candidate" and list(dict.fromkeys(table["candidate"])) == ["default", "s0007"]
     histories = tables["answer_fig07_histories"]
     mine = histories[histories["candidate"] == "default"].drop(columns="candidate").reset_index(drop=True)
-    c = configs["default"]
-    alone = evaluation.tailoring_history(c["tailoring"]["airfoil"], c["airfoil"], c["assumptions"], c["control"],
-                                         stability=c["stability"])
+    alone = evaluation.tailoring_history(cases["default"].airfoil)
     kept = ["cycle", "a_e", "U_des", *answer.HISTORY_COLUMNS]
     assert list(mine.columns) == kept  # the drawn columns (the per-speed ones depend on the BLAS kernel)
     pd.testing.assert_frame_equal(mine, alone[kept])

@@ -1,11 +1,12 @@
 """Models built from the configuration sections (aeroservo.cases), as every rule builds them."""
+import copy
 from pathlib import Path
 
 import pytest
 import yaml
 
 from aeroservo import Aircraft, Airfoil
-from aeroservo.cases import model_from_config
+from aeroservo.cases import ModelCase, model_from_config
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
 
@@ -83,11 +84,72 @@ def test_the_configured_sweep_points_reach_every_stability_check(monkeypatch):
     for module in (stability, sweeps, tailoring):
         monkeypatch.setattr(module, "stability_boundaries", spy)
     c, points = CONFIG, 37
-    tailoring_history(c["tailoring"]["airfoil"], c["airfoil"], c["assumptions"], c["control"], max_cycles=0,
-                      stability={"sweep_points": points})
+    c = {**c, "stability": {"sweep_points": points}}
+    tailoring_history(ModelCase.from_config(c, "airfoil"), max_cycles=0)
     airfoil = model_from_config("airfoil", c["airfoil"], None, c["assumptions"])
     aircraft = model_from_config("aircraft", c["airfoil"], c["aircraft"], c["assumptions"])
     sweeps.key_results(airfoil, aircraft, X0=c["control"]["X0"], a_e=[-0.4, 0.0], sweep_points=points)
     sweeps.weighting_study(airfoil, aircraft, ["omega_h"], X0=c["control"]["X0"], a_e=[-0.4, 0.0],
                            sweep_points=points)
     assert len(seen) > 10 and set(seen) == {points}
+
+
+# --- the typed case (aeroservo.cases.Case) -----------------------------------------------------
+
+from aeroservo.cases import CASE_PARTS, MODEL_KINDS, Case, Grid, case_config  # noqa: E402
+
+PART_CHOICES = [(), ("lqr",), ("stability",), ("lqr", "stability"), ("tailoring",)]
+
+
+@pytest.mark.parametrize("kind", MODEL_KINDS)
+@pytest.mark.parametrize("parts", PART_CHOICES)
+def test_a_jobs_part_of_the_config_builds_the_same_case_as_the_whole(kind, parts):
+    assert ModelCase.from_config(case_config(CONFIG, kind, parts), kind, parts) == ModelCase.from_config(CONFIG, kind, parts)
+
+
+@pytest.mark.parametrize("parts", PART_CHOICES)
+def test_an_aircraft_only_assumption_changes_no_airfoil_case(parts):
+    changed = {**CONFIG, "assumptions": {**_with("body_mass_ratio", value=2.0),
+                                         "tail_aerodynamics": {**CONFIG["assumptions"]["tail_aerodynamics"],
+                                                               "value": "quasi_steady"}}}
+    assert case_config(changed, "airfoil", parts) == case_config(CONFIG, "airfoil", parts)
+    assert case_config(changed, "aircraft", parts) != case_config(CONFIG, "aircraft", parts)
+
+
+def test_a_case_without_the_run_ignores_the_tailoring_settings_and_sources():
+    changed = copy.deepcopy(CONFIG)
+    changed["tailoring"]["airfoil"]["settings"]["max_cycles"] = 3
+    changed["assumptions"]["x_beta"]["source"] = "another source"
+    changed["assumptions"]["time_unit"]["value"] = "omega_h"  # read by the runs only
+    for parts in (("lqr", "stability"), ()):
+        assert case_config(changed, "airfoil", parts) == case_config(CONFIG, "airfoil", parts)
+    assert case_config(changed, "airfoil", ["tailoring"]) != case_config(CONFIG, "airfoil", ["tailoring"])
+
+
+def test_the_whole_case_holds_both_models_every_grid_and_the_runs():
+    case = Case.from_config(CONFIG)
+    assert case.aircraft.run.tail_ratio == 0.0 and case.airfoil.run.tail_ratio is None
+    assert case.airfoil.lqr.R == CONFIG["assumptions"]["control_effort_scale"]["value"]
+    assert case.aircraft.sweep_points == CONFIG["stability"]["sweep_points"]
+    assert case.grids["pole_zero.airfoil"].a_e == (-0.4, "final")
+    assert len(case.grids["cost_grid.airfoil"].values("a_e")) == CONFIG["cost_grid"]["airfoil"]["a_e"]["num"]
+    assert case.model("aircraft") is case.aircraft
+
+
+def test_a_part_not_built_is_named():
+    case = ModelCase.from_config(case_config(CONFIG, "airfoil"), "airfoil", ())
+    with pytest.raises(ValueError, match="without its lqr settings"):
+        case.need("lqr")
+    with pytest.raises(ValueError, match=r"invalid case parts \['law'\]"):
+        case_config(CONFIG, "airfoil", ["law"])
+
+
+def test_bad_grids_and_runs_are_named_at_start_up():
+    with pytest.raises(ValueError, match=r"invalid cost_grid\.airfoil: unknown key\(s\) \['U_design'\]"):
+        Grid.from_config({**CONFIG["cost_grid"]["airfoil"], "U_design": 1.0}, "cost_grid.airfoil")
+    bad = copy.deepcopy(CONFIG)
+    bad["tailoring"]["aircraft"]["settings"]["move_limits"]["a_e"] = -1.0
+    with pytest.raises(ValueError, match=r"^tailoring\.aircraft: .*move_limits"):
+        Case.from_config(bad)
+    with pytest.raises(ValueError, match=r"x_beta\.value = 0\.2: outside its range"):
+        Case.from_config({**CONFIG, "assumptions": _with("x_beta", value=0.2)})

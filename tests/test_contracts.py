@@ -6,6 +6,7 @@ import pytest
 import yaml
 
 from aeroservo import claims, evaluation
+from aeroservo.cases import Case
 from aeroservo.contracts import (CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id,
                                  find_speed_column, format_crossings, parse_crossings, speed_column, speed_columns,
                                  udes_label, unstable_step)
@@ -96,7 +97,7 @@ def test_every_claim_reads_a_declared_table():
 
 
 def test_the_in_process_tables_are_declared_tables():
-    for name in evaluation.tables_at(CONFIG, "full"):
+    for name in evaluation.tables_at(Case.from_config(CONFIG), "full"):
         check_table_id(name)
 
 

@@ -12,11 +12,13 @@ import yaml
 
 from aeroservo.workflow import adapter
 from aeroservo import claims, evaluation, products
+from aeroservo.cases import Case, Grid
 from aeroservo.verify import compare_table, report_passed, validate_tolerances
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())
+CASE = Case.from_config(CONFIG)
 TOLERANCES = validate_tolerances(pd.read_csv(REFERENCE / "tolerances.csv"))
 
 
@@ -55,11 +57,11 @@ def _coarse(points: int = 11) -> dict:
 
 @pytest.fixture(scope="module")
 def screen():
-    return evaluation.claim_tables(_coarse(), "screen")
+    return evaluation.claim_tables(Case.from_config(_coarse()), "screen")
 
 
 def test_screen_makes_the_screen_tables_only(screen):
-    assert tuple(sorted(screen)) == evaluation.tables_at(_coarse(), "screen")
+    assert tuple(sorted(screen)) == evaluation.tables_at(Case.from_config(_coarse()), "screen")
     assert not set(screen) & set(evaluation.FINAL_DESIGN_TABLES)
     for name in evaluation.HISTORY_TABLES.values():
         assert list(screen[name]["cycle"]) == [0] and screen[name]["stop_reason"].iloc[0] == "max_cycles"
@@ -74,17 +76,15 @@ def test_screen_decides_every_screen_claim(screen):
 
 def test_cost_grid_rows_match_the_reference():
     rows = [0, 40, 80]
-    frame = products.cost_grid_table(CONFIG["cost_grid"]["airfoil"], "airfoil", CONFIG["airfoil"], None,
-                                     CONFIG["assumptions"], CONFIG["control"], rows=rows)
+    frame = products.cost_grid_table(CASE.airfoil, CASE.grids["cost_grid.airfoil"], rows=rows)
     reference = _reference("fig05_cost")
-    a_e = products.grid_values(CONFIG["cost_grid"]["airfoil"]["a_e"])[rows]
+    a_e = CASE.grids["cost_grid.airfoil"].values("a_e")[rows]
     _assert_matches("fig05_cost", frame, reference[np.isin(reference["a_e [-]"], a_e)])
 
 
 def test_initial_design_row_matches_the_reference_history():
     name = evaluation.HISTORY_TABLES["airfoil"]
-    first = evaluation.tailoring_history(CONFIG["tailoring"]["airfoil"], CONFIG["airfoil"], CONFIG["assumptions"],
-                                       CONFIG["control"], max_cycles=0)
+    first = evaluation.tailoring_history(CASE.airfoil, max_cycles=0)
     reference = _reference(name).iloc[[0]]
     # achieved_* is measured at the next cycle, which a run of max_cycles = 0 does not have
     numeric = [c for c in reference.columns if pd.api.types.is_float_dtype(reference[c])
@@ -93,20 +93,19 @@ def test_initial_design_row_matches_the_reference_history():
 
 
 def test_open_loop_airfoil_matches_the_reference():
-    crossings, boundaries = products.open_loop_tables(CONFIG["open_loop"]["airfoil"], CONFIG["airfoil"],
-                                                      CONFIG["assumptions"])
+    crossings, boundaries = products.open_loop_tables(CASE.airfoil, Grid.from_config(CONFIG["open_loop"]["airfoil"]))
     _assert_matches("fig06_open_loop_crossings", crossings, _reference("fig06_open_loop_crossings"))
     _assert_matches("fig06_open_loop_boundaries", boundaries, _reference("fig06_open_loop_boundaries"))
 
 
 def test_bad_fidelity_is_named():
     with pytest.raises(ValueError, match="fidelity = 'medium'"):
-        evaluation.claim_tables(CONFIG, "medium")
+        evaluation.claim_tables(CASE, "medium")
 
 
 @pytest.mark.slow
 def test_full_tables_reproduce_the_references():
-    tables = evaluation.claim_tables(CONFIG, "full")
-    assert set(tables) == set(evaluation.tables_at(CONFIG, "full")) >= set(claims.source_tables())
+    tables = evaluation.claim_tables(CASE, "full")
+    assert set(tables) == set(evaluation.tables_at(CASE, "full")) >= set(claims.source_tables())
     for name, frame in tables.items():
         _assert_matches(name, frame, _reference(name))

@@ -131,6 +131,27 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
         os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # restored as it was: nothing to rerun
 
 
+# The jobs of the airfoil's tables, in the paper's tree and in each study's.
+AIRFOIL_JOBS = {"airfoil_tailoring", "airfoil_pole_zero", "airfoil_boundaries_paper", "airfoil_boundaries_heavy_wing",
+                "airfoil_boundaries_seconds_weighting"}
+
+
+@pytest.mark.slow
+def test_an_aircraft_only_assumption_leaves_every_airfoil_job_up_to_date(built_project):
+    """A job's parameters are what its case reads (aeroservo.cases.case_config): the aircraft's
+    body mass ratio reruns the aircraft's jobs, and no job of the airfoil's tables."""
+    path = built_project / "workflow" / "config" / "config.yaml"
+    config = yaml.safe_load(path.read_text())
+    config["assumptions"]["body_mass_ratio"]["value"] = 2.0
+    path.write_text(yaml.safe_dump(config, sort_keys=False))  # a user's edit of one value
+    planned = _planned_jobs(built_project)
+    assert {"aircraft_tailoring", "aircraft_open_loop_boundaries", "aircraft_pole_zero", "fig01"} <= planned
+    assert not planned & AIRFOIL_JOBS
+    # the airfoil's cost grid (fig05) and the aircraft's (fig03) share one rule: only fig03's reruns
+    changed = {Path(line).name for line in _run(built_project, "--list-changes", "params").stdout.split()}
+    assert "fig03_cost.csv" in changed and "fig05_cost.csv" not in changed
+
+
 RULEGRAPH = "results/dag/rulegraph.png"
 
 

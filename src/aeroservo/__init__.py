@@ -5,7 +5,8 @@ The public namespace is listed in ``__all__``; the submodules hold the rest:
 stability index), ``flutter`` (exact-Theodorsen oracle), ``riccati`` (checked Riccati solves),
 ``cost_grid_kernel`` (batched cost grids), ``transmission_zeros`` (verified channel zeros),
 ``lqr_status`` (statuses and which are usable), ``matrix_checks``, ``control`` (LQR laws on the
-models), ``sensitivity`` and ``tailoring`` (the design cycle), ``plots``, ``schematic`` and
+models), ``sensitivity`` and ``tailoring`` (the design cycle), ``cases`` (a configuration as one
+typed case, checked once), ``products`` and ``evaluation`` (the pipeline's tables), ``plots``, ``schematic`` and
 ``style`` (figures, and their one style), ``verify``, ``costs`` (a build's CPU time, estimated
 before it runs).
 
@@ -27,6 +28,8 @@ _EXPORTS = {
     "channel_zeros": "control",
     "pole_zero_migration": "control",
     "closed_loop_root_locus": "control",
+    "Case": "cases",
+    "ModelCase": "cases",
     "tailor": "tailoring",
     "TailoringRun": "tailoring",
     "index_and_gradient": "sensitivity",

@@ -30,6 +30,7 @@ from collections.abc import Mapping, Sequence
 
 import pandas as pd
 
+from .cases import Case
 from .evaluation import tailoring_history
 from .products import closed_loop_tables, open_loop_tables, root_locus_table
 from .search import DEFAULT_ID, Dimension, candidate_config
@@ -116,36 +117,31 @@ def _with_candidate(frames: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True)
 
 
-def _history(config: Mapping, run: str) -> pd.DataFrame:
+def _history(case: Case, run: str) -> pd.DataFrame:
     """One run's whole history (:func:`aeroservo.evaluation.tailoring_history`)."""
-    c = config
-    return tailoring_history(c["tailoring"][run], c["airfoil"], c["assumptions"], c["control"],
-                             aircraft=c["aircraft"] if run == "aircraft" else None, stability=c["stability"])
+    return tailoring_history(case.model(run))
 
 
-def _drawn(history: pd.DataFrame, config: Mapping, run: str) -> pd.DataFrame:
+def _drawn(history: pd.DataFrame, case: Case, run: str) -> pd.DataFrame:
     """The columns of a history the answer keeps: ``cycle``, the design parameters, :data:`HISTORY_COLUMNS`."""
-    return history.loc[:, ["cycle", *config["tailoring"][run]["settings"]["parameters"], *HISTORY_COLUMNS]]
+    return history.loc[:, ["cycle", *case.model(run).run.settings["parameters"], *HISTORY_COLUMNS]]
 
 
-def _envelope(config: Mapping) -> pd.DataFrame:
+def _envelope(case: Case) -> pd.DataFrame:
     """Fig. 6's open-loop and closed-loop boundaries (the first design speed) of one configuration."""
-    c = config
-    sections = {"airfoil": c["airfoil"], "assumptions": c["assumptions"]}
-    sweep = c["stability"]["sweep_points"]
-    _, open_loop = open_loop_tables(c["open_loop"]["airfoil"], **sections, sweep_points=sweep)
-    _, closed = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=float(c["closed_loop"]["U_des"][0]),
-                                   **sections, sweep_points=sweep)
+    _, open_loop = open_loop_tables(case.airfoil, case.grids["open_loop.airfoil"])
+    closed_grid = case.grids["closed_loop"]
+    _, closed = closed_loop_tables(case.airfoil, closed_grid, float(closed_grid.U_des[0]))
     return pd.concat([open_loop.assign(loop="open"), closed.assign(loop="closed")], ignore_index=True)
 
 
-def airfoil_answer(configs: Mapping[str, Mapping], compared: Sequence[str]) -> dict[str, pd.DataFrame]:
+def airfoil_answer(cases: Mapping[str, Case], compared: Sequence[str]) -> dict[str, pd.DataFrame]:
     """The airfoil's answer tables: Fig. 6's boundaries of ``compared``, Fig. 7's history of every candidate.
 
     Parameters
     ----------
-    configs : mapping of str to mapping
-        Full configurations by candidate id (:func:`answer_configs`).
+    cases : mapping of str to Case
+        The case of each full configuration by candidate id (:func:`answer_configs`).
     compared : sequence of str
         The candidates drawn side by side (:func:`compared_ids`).
 
@@ -158,20 +154,20 @@ def airfoil_answer(configs: Mapping[str, Mapping], compared: Sequence[str]) -> d
         (``candidate``, ``cycle``, the design parameters and :data:`HISTORY_COLUMNS` of
         :func:`aeroservo.evaluation.tailoring_history`).
     """
-    envelopes = {cid: _envelope(configs[cid]) for cid in compared}
+    envelopes = {cid: _envelope(cases[cid]) for cid in compared}
     envelope = _with_candidate(envelopes)
     envelope.insert(1, "loop", envelope.pop("loop"))
-    histories = {cid: _drawn(_history(config, "airfoil"), config, "airfoil") for cid, config in configs.items()}
+    histories = {cid: _drawn(_history(case, "airfoil"), case, "airfoil") for cid, case in cases.items()}
     return {ANSWER_TABLES["fig06"]: envelope, ANSWER_TABLES["fig07"]: _with_candidate(histories)}
 
 
-def aircraft_answer(configs: Mapping[str, Mapping], compared: Sequence[str]) -> dict[str, pd.DataFrame]:
+def aircraft_answer(cases: Mapping[str, Case], compared: Sequence[str]) -> dict[str, pd.DataFrame]:
     """The aircraft's answer tables: Fig. 10's history of every candidate, Fig. 13's root loci of ``compared``.
 
     Parameters
     ----------
-    configs : mapping of str to mapping
-        Full configurations by candidate id (:func:`answer_configs`).
+    cases : mapping of str to Case
+        The case of each full configuration by candidate id (:func:`answer_configs`).
     compared : sequence of str
         The candidates drawn side by side (:func:`compared_ids`).
 
@@ -184,12 +180,8 @@ def aircraft_answer(configs: Mapping[str, Mapping], compared: Sequence[str]) -> 
         :func:`aeroservo.products.root_locus_table`: ``design``, ``U [-]``, ``real [1/s]``,
         ``imag [1/s]``).
     """
-    histories = {cid: _history(config, "aircraft") for cid, config in configs.items()}
-    loci = {}
-    for cid in compared:
-        c = configs[cid]
-        loci[cid], _ = root_locus_table(c["tailoring"]["aircraft"], c["tailoring"]["root_locus"]["aircraft_U"],
-                                        c["airfoil"], c["assumptions"], c["control"], histories[cid],
-                                        aircraft=c["aircraft"])
-    drawn = {cid: _drawn(history, configs[cid], "aircraft") for cid, history in histories.items()}
+    histories = {cid: _history(case, "aircraft") for cid, case in cases.items()}
+    loci = {cid: root_locus_table(cases[cid].aircraft, cases[cid].root_locus["aircraft"], histories[cid])[0]
+            for cid in compared}
+    drawn = {cid: _drawn(history, cases[cid], "aircraft") for cid, history in histories.items()}
     return {ANSWER_TABLES["fig10"]: _with_candidate(drawn), ANSWER_TABLES["fig13"]: _with_candidate(loci)}

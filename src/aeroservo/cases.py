@@ -1,11 +1,19 @@
-"""Models from configuration mappings (the pipeline's validated config, or a user's dict).
+"""The pipeline's case: typed settings built, and checked, once from a configuration mapping.
 
-Pure: a mapping in, a model out. Assumptions whose ``field`` is ``airfoil.<name>`` or
+:meth:`Case.from_config` is the one place a whole configuration (the pipeline's validated config,
+or a user's dict) becomes what the science functions take: a :class:`ModelCase` per model (the
+model with its assumptions applied, its LQR settings, its stability sweep, its tailoring run) and
+a :class:`Grid` per table grid. :func:`case_config` gives the part of a configuration that one
+model's case reads, which is what a rule passes its job (so an aircraft-only assumption changes
+no airfoil job's parameters).
+
+Pure: a mapping in, a model or settings out. Assumptions whose ``field`` is ``airfoil.<name>`` or
 ``aircraft.<name>`` are injected into the model; the others are used by the analyses.
 """
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -14,7 +22,8 @@ from .theodorsen import JONES_WAGNER
 
 __all__ = ["WAGNER_APPROXIMATIONS", "ASSUMPTION_FIELDS", "assumption_values", "airfoil_from_config",
            "aircraft_from_config", "entries_for", "FLAP_OUTPUTS", "check_assumption_ranges", "output_weight_overrides", "control_settings",
-           "tailoring_settings", "final_design", "grid_values"]
+           "tailoring_settings", "final_design", "grid_values", "CASE_PARTS", "MODEL_KINDS", "LQRSettings",
+           "TailoringSetup", "ModelCase", "Grid", "GRID_PATHS", "Case", "case_config"]
 
 #: Named exponential Wagner approximations selectable by the ``wagner_approximation`` assumption.
 WAGNER_APPROXIMATIONS = {"jones": JONES_WAGNER}
@@ -289,3 +298,325 @@ def grid_values(spec: Mapping) -> np.ndarray:
         ``{start, stop, num}`` of the grid [the spec's unit; ``num`` a count].
     """
     return np.round(np.linspace(spec["start"], spec["stop"], spec["num"]), 12)
+
+
+# --------------------------------------------------------------------------------------------
+# The typed case
+# --------------------------------------------------------------------------------------------
+
+#: The models a case holds.
+MODEL_KINDS = ("airfoil", "aircraft")
+#: The parts of a :class:`ModelCase` besides its model, each read by some jobs only: ``lqr`` (the
+#: control law's settings), ``stability`` (the cross-checking sweep) and ``tailoring`` (the run,
+#: whose settings hold the other two).
+CASE_PARTS = ("lqr", "stability", "tailoring")
+# which part an assumption's field feeds, by the field's first name (others feed no model's case)
+_FIELD_PARTS = {"airfoil": "airfoil", "aircraft": "aircraft", "control": "lqr", "tailoring": "tailoring",
+                "time_unit": "tailoring"}
+
+
+def _parts(parts) -> tuple[str, ...]:
+    unknown = sorted(set(parts) - set(CASE_PARTS))
+    if unknown:
+        raise ValueError(f"invalid case parts {unknown}: must be among {list(CASE_PARTS)}")
+    # a run's settings hold the law's and the sweep's
+    return CASE_PARTS if "tailoring" in parts else tuple(p for p in CASE_PARTS if p in parts)
+
+
+def _check_kind(kind: str) -> None:
+    if kind not in MODEL_KINDS:
+        raise ValueError(f"invalid model kind {kind!r}: must be 'airfoil' or 'aircraft'")
+
+
+@dataclass(frozen=True)
+class LQRSettings:
+    """What :func:`aeroservo.control.lqr_design` reads besides the model and U_des
+    (:func:`control_settings`).
+
+    Attributes
+    ----------
+    Q : dict of str to float, or None
+        Output weights that differ from 1 [-]; None: Q = I.
+    R : float
+        Control weight [-].
+    X0 : dict of str to float
+        Initial state by name [units of each state].
+    weighting : str or float
+        Time scale of the weighting (a name or omega_ref [rad/s]).
+    x0_rates : str
+        How X0's rates are read.
+    """
+
+    Q: dict | None
+    R: float
+    X0: dict
+    weighting: str | float
+    x0_rates: str
+
+    def kwargs(self) -> dict:
+        """The settings as keyword arguments of :func:`aeroservo.control.lqr_design`."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class TailoringSetup:
+    """One tailoring run's inputs: :func:`aeroservo.tailoring.tailor` (``model.with_(tail_ratio)``,
+    ``design0``, ``settings``), checked when built.
+
+    Attributes
+    ----------
+    design0 : dict of str to float
+        Initial design [units of each parameter].
+    settings : dict
+        :func:`tailoring_settings` (the ``tailoring.<run>.settings`` entry with the law's and
+        the assumptions' settings).
+    tail_ratio : float or None
+        b_t/b of the run's model [-] (None: the model's own).
+    """
+
+    design0: dict
+    settings: dict
+    tail_ratio: float | None = None
+
+
+@dataclass(frozen=True)
+class ModelCase:
+    """One model's case: the model with its assumptions applied and the parts of the case that
+    its jobs read (None when not built: see :data:`CASE_PARTS` and :func:`case_config`).
+
+    Attributes
+    ----------
+    kind : {"airfoil", "aircraft"}
+    model : Airfoil or Aircraft
+        The configured model (structure and tail as configured; tables vary them).
+    lqr : LQRSettings or None
+    sweep_points : int or None
+        Points of the cross-checking sweep of each model (config ``stability.sweep_points``).
+    run : TailoringSetup or None
+        The model's tailoring run (``tailoring.<kind>``).
+    """
+
+    kind: str
+    model: Airfoil | Aircraft
+    lqr: LQRSettings | None = None
+    sweep_points: int | None = None
+    run: TailoringSetup | None = None
+
+    @classmethod
+    def from_config(cls, config: Mapping, kind: str, parts=CASE_PARTS) -> "ModelCase":
+        """The ``kind`` model's case from a configuration (whole, or :func:`case_config`'s part).
+
+        Parameters
+        ----------
+        config : mapping
+            Sections ``airfoil``, ``aircraft`` (for the aircraft), ``assumptions``, and as
+            ``parts`` need: ``control`` (lqr), ``stability``, ``tailoring.<kind>``.
+        kind : {"airfoil", "aircraft"}
+        parts : sequence of str
+            Which of :data:`CASE_PARTS` to build (``tailoring`` builds all three).
+
+        Raises
+        ------
+        ValueError
+            Naming the offending key (``tailoring.<kind>: ...`` for the run's settings).
+        """
+        _check_kind(kind)
+        parts = _parts(parts)
+        assumptions = config["assumptions"]
+        model = model_from_config(kind, config["airfoil"], config.get("aircraft"), assumptions)
+        lqr = LQRSettings(**control_settings(config["control"], assumptions, model)) if "lqr" in parts else None
+        sweep_points = config["stability"]["sweep_points"] if "stability" in parts else None
+        run = None
+        if "tailoring" in parts:
+            from .tailoring_settings import validate_settings
+
+            entry = config["tailoring"][kind]
+            run = TailoringSetup(dict(entry["design0"]), tailoring_settings(entry, config["control"], assumptions, model,
+                                                                            config["stability"]), entry.get("tail_ratio"))
+            try:
+                validate_settings(cls(kind, model).at(tail_ratio=run.tail_ratio), run.design0, run.settings)
+            except ValueError as error:
+                raise ValueError(f"tailoring.{kind}: {error}") from None
+        return cls(kind, model, lqr, sweep_points, run)
+
+    def at(self, *, tail_ratio: float | None = None, **structure) -> Airfoil | Aircraft:
+        """The model with ``tail_ratio`` (b_t/b [-]; None: the configured one) and structural
+        fields (e.g. ``a_e=-0.2``) changed; the airfoil has no tail, so its ``tail_ratio`` must be
+        None or 0."""
+        if self.kind == "airfoil" and tail_ratio:
+            raise ValueError(f"invalid tail_ratio = {tail_ratio!r} for the airfoil: it has no tail (use 0 or omit it)")
+        tail = {} if tail_ratio is None or self.kind == "airfoil" else {"tail_ratio": tail_ratio}
+        changes = {**tail, **structure}
+        return self.model.with_(**changes) if changes else self.model
+
+    def need(self, part: str):
+        """The part ``part`` of :data:`CASE_PARTS` (``"stability"``: the sweep points), which
+        must have been built.
+
+        Raises
+        ------
+        ValueError
+            When the case was built without it (a rule that does not pass it to its job).
+        """
+        value = {"lqr": self.lqr, "stability": self.sweep_points, "tailoring": self.run}[part]
+        if value is None:
+            raise ValueError(f"the {self.kind} case was built without its {part} settings: build it with "
+                             f"parts including {part!r} (case_config(config, {self.kind!r}, [{part!r}]))")
+        return value
+
+
+def case_config(config: Mapping, kind: str, parts=()) -> dict:
+    """The part of ``config`` that the ``kind`` model's case with ``parts`` reads.
+
+    What a rule passes its job: :meth:`ModelCase.from_config` builds the same case from it as
+    from the whole ``config``, and a change elsewhere (an aircraft-only assumption, for the
+    airfoil; the tailoring settings, for a job without the run) leaves it unchanged, so it reruns
+    no job that does not read it. Assumptions keep only ``value`` and ``field`` (their sources
+    and ranges, checked at start-up by :meth:`Case.from_config`, change no result).
+
+    Parameters
+    ----------
+    config : mapping
+        A whole configuration.
+    kind : {"airfoil", "aircraft"}
+    parts : sequence of str
+        As for :meth:`ModelCase.from_config`; default the model alone.
+
+    Returns
+    -------
+    dict
+    """
+    _check_kind(kind)
+    parts = _parts(parts)
+    feeds = {"airfoil", kind, *parts}
+    out = {"airfoil": dict(config["airfoil"]),
+           "assumptions": {name: {"value": entry["value"], "field": entry.get("field")}
+                           for name, entry in config["assumptions"].items()
+                           if _FIELD_PARTS.get((entry.get("field") or "").split(".")[0]) in feeds}}
+    if kind == "aircraft":
+        out["aircraft"] = dict(config["aircraft"])
+    if "lqr" in parts:
+        out["control"] = {key: config["control"][key] for key in ("Q", "X0", "R") if key in config["control"]}
+    if "stability" in parts:
+        out["stability"] = {"sweep_points": config["stability"]["sweep_points"]}
+    if "tailoring" in parts:
+        out["tailoring"] = {kind: config["tailoring"][kind]}
+    return out
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The axes of one table's grid, evaluated from its config entry (:meth:`from_config`).
+
+    Attributes
+    ----------
+    a_e : tuple or None
+        Shear-centre positions [-] (Fig. 8's may hold ``"final"``, the tailored a_e).
+    U, U_des : tuple or None
+        Airspeeds, design airspeeds [-].
+    U_max : float or None
+        Largest airspeed of a stability sweep [-].
+    tail_ratio : float, tuple or None
+        b_t/b [-], one or several.
+    outputs : tuple of str or None
+        Channel names of a pole-zero table.
+    """
+
+    a_e: tuple | None = None
+    U: tuple | None = None
+    U_des: tuple | None = None
+    U_max: float | None = None
+    tail_ratio: float | tuple | None = None
+    outputs: tuple | None = None
+
+    #: Keys of a grid's config entry that are the workflow's (how its jobs split it), not its axes.
+    WORKFLOW_KEYS = ("chunks",)
+
+    @classmethod
+    def from_config(cls, entry: Mapping, where: str = "grid") -> "Grid":
+        """A grid from its config entry: a ``{start, stop, num}`` spec gives
+        :func:`grid_values`, a list a tuple, a number itself.
+
+        Parameters
+        ----------
+        entry : mapping
+            E.g. the ``cost_grid.aircraft`` config entry.
+        where : str
+            Its config path, for the error message.
+
+        Raises
+        ------
+        ValueError
+            For a key that is neither an axis nor one of :attr:`WORKFLOW_KEYS`.
+        """
+        axes = {f.name for f in fields(cls)}
+        unknown = sorted(set(entry) - axes - set(cls.WORKFLOW_KEYS))
+        if unknown:
+            raise ValueError(f"invalid {where}: unknown key(s) {unknown}; valid: {sorted(axes)}")
+        return cls(**{key: _axis(value) for key, value in entry.items() if key in axes})
+
+    def values(self, axis: str) -> np.ndarray:
+        """Axis ``axis`` as an array [the axis' unit]."""
+        value = getattr(self, axis)
+        if value is None:
+            raise ValueError(f"the grid has no {axis} axis")
+        return np.asarray(value, dtype=float)
+
+
+def _axis(value):
+    if isinstance(value, Mapping):
+        return tuple(grid_values(value).tolist())
+    return tuple(value) if isinstance(value, list) else value
+
+
+#: The table grids of a configuration, by config path (:attr:`Case.grids`).
+GRID_PATHS = ("open_loop.aircraft", "open_loop.airfoil", "cost_grid.aircraft", "cost_grid.airfoil", "closed_loop",
+              "pole_zero.aircraft", "pole_zero.airfoil", "tailoring.pole_zero_aircraft")
+
+
+def _entry(config: Mapping, path: str):
+    node = config
+    for key in path.split("."):
+        node = node[key]
+    return node
+
+
+@dataclass(frozen=True)
+class Case:
+    """A whole configuration's case: both models' cases and every table grid.
+
+    Attributes
+    ----------
+    airfoil, aircraft : ModelCase
+        With every part (:data:`CASE_PARTS`).
+    grids : dict of str to Grid
+        By config path (:data:`GRID_PATHS`).
+    root_locus : dict of str to tuple
+        Airspeeds of each run's root loci (Figs. 9, 13) [-], by model kind.
+    """
+
+    airfoil: ModelCase
+    aircraft: ModelCase
+    grids: dict
+    root_locus: dict
+
+    @classmethod
+    def from_config(cls, config: Mapping) -> "Case":
+        """Check and build the case of a whole configuration (the schema checked already, as
+        :func:`aeroservo.workflow.config_checks.check_config` does).
+
+        Raises
+        ------
+        ValueError
+            Naming the offending key and its valid range.
+        """
+        check_assumption_ranges(config["assumptions"])
+        models = {kind: ModelCase.from_config(config, kind) for kind in MODEL_KINDS}
+        grids = {path: Grid.from_config(_entry(config, path), path) for path in GRID_PATHS}
+        loci = {kind: _axis(config["tailoring"]["root_locus"][f"{kind}_U"]) for kind in MODEL_KINDS}
+        return cls(models["airfoil"], models["aircraft"], grids, loci)
+
+    def model(self, kind: str) -> ModelCase:
+        """The ``kind`` model's case."""
+        _check_kind(kind)
+        return getattr(self, kind)

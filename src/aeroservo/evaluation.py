@@ -1,8 +1,9 @@
 """The pipeline in one process: every table the paper's claims read, from one configuration.
 
-:func:`claim_tables` builds, from a whole configuration mapping, the tables the rules would write
-under ``results/data/``, by table id (:data:`aeroservo.contracts.TABLE_IDS`; with the builders of :mod:`aeroservo.products` and the tailoring histories
-of :func:`tailoring_history`), so that a candidate reconstruction can be scored in memory
+:func:`claim_tables` builds, from a whole configuration's case (:class:`aeroservo.cases.Case`),
+the tables the rules would write under ``results/data/``, by table id
+(:data:`aeroservo.contracts.TABLE_IDS`; with the builders of :mod:`aeroservo.products` and the
+tailoring histories of :func:`tailoring_history`), so that a candidate reconstruction can be scored in memory
 (:func:`aeroservo.claims.score_claims`, :mod:`aeroservo.search`).
 
 Fidelities (:data:`FIDELITIES`):
@@ -15,15 +16,13 @@ Fidelities (:data:`FIDELITIES`):
 ``"full"``
     every table the claims read, both tailoring runs complete.
 
-Pure: mappings in, DataFrames out, no file I/O.
+Pure: a case in, DataFrames out, no file I/O.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import pandas as pd
 
-from .cases import model_from_config, tailoring_settings
+from .cases import Case, ModelCase
 from .contracts import CLOSED_LOOP_TABLES, closed_loop_table_id
 from .products import (COST_GRID_FIGURES, closed_loop_tables, cost_grid_table, open_loop_summary, open_loop_tables,
                        pole_zero_table)
@@ -38,28 +37,22 @@ HISTORY_TABLES = {"airfoil": "fig07_airfoil_history", "aircraft": "fig10_aircraf
 FINAL_DESIGN_TABLES = ("fig08_poles_zeros", "fig12_poles_zeros")
 
 
-def tailoring_history(run: Mapping, airfoil: Mapping, assumptions: Mapping, control: Mapping,
-                      aircraft: Mapping | None = None, *, max_cycles: int | None = None,
-                      stability: Mapping | None = None) -> pd.DataFrame:
+def tailoring_history(case: ModelCase, *, max_cycles: int | None = None) -> pd.DataFrame:
     """One tailoring run's history (Figs. 7, 10, 11), one row per cycle, the stop reason on
     the last row.
 
     Parameters
     ----------
-    run : mapping
-        A ``tailoring.<run>`` config entry (``design0``, ``settings``, ``tail_ratio``).
-    airfoil, assumptions, control, aircraft : mapping
-        Config sections; ``aircraft`` None for the airfoil's run.
+    case : ModelCase
+        The model's case, with its tailoring part (``design0``, ``settings``, ``tail_ratio``).
     max_cycles : int, optional
-        Overrides ``run["settings"]["max_cycles"]``; 0 evaluates the initial design only.
-    stability : mapping, optional
-        The ``stability`` config section (its ``sweep_points``; the tailoring's default when None).
+        Overrides the run's ``max_cycles``; 0 evaluates the initial design only.
     """
-    model = model_from_config("airfoil" if aircraft is None else "aircraft", airfoil, aircraft, assumptions, tail_ratio=run.get("tail_ratio"))
-    settings = tailoring_settings(run, control, assumptions, model, stability)
+    run = case.need("tailoring")
+    settings = dict(run.settings)
     if max_cycles is not None:
         settings["max_cycles"] = int(max_cycles)
-    result = tailor(model, run["design0"], settings)
+    result = tailor(case.at(tail_ratio=run.tail_ratio), run.design0, settings)
     history = result.history.copy()
     history["stop_reason"] = ""
     history.loc[history.index[-1], "stop_reason"] = result.stop_reason
@@ -71,17 +64,17 @@ def _check_fidelity(fidelity: str) -> None:
         raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
 
 
-def _closed_loop_ids(config: Mapping) -> list[str]:
-    return [closed_loop_table_id(U, t) for U in config["closed_loop"]["U_des"] for t in CLOSED_LOOP_TABLES]
+def _closed_loop_ids(case: Case) -> list[str]:
+    return [closed_loop_table_id(U, t) for U in case.grids["closed_loop"].U_des for t in CLOSED_LOOP_TABLES]
 
 
-def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
+def tables_at(case: Case, fidelity: str = "full") -> tuple[str, ...]:
     """Ids of the tables :func:`claim_tables` makes at ``fidelity`` (without computing them).
 
     Parameters
     ----------
-    config : mapping
-        A whole configuration (its ``closed_loop.U_des`` names the Fig. 6 tables).
+    case : Case
+        A whole configuration's case (its ``closed_loop`` grid's U_des names the Fig. 6 tables).
     fidelity : {"screen", "full"}
 
     Returns
@@ -91,7 +84,7 @@ def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
     """
     _check_fidelity(fidelity)
     names = ["fig02_crossings", "fig02_boundaries", "fig06_open_loop_crossings",
-             "fig06_open_loop_boundaries", "fig04_poles_zeros", *_closed_loop_ids(config),
+             "fig06_open_loop_boundaries", "fig04_poles_zeros", *_closed_loop_ids(case),
              *HISTORY_TABLES.values()]
     names += [f"{fig}_{t}" for fig in COST_GRID_FIGURES for t in ("cost", "open_loop_boundaries")]
     if fidelity == "full":
@@ -99,14 +92,14 @@ def tables_at(config: Mapping, fidelity: str = "full") -> tuple[str, ...]:
     return tuple(sorted(names))
 
 
-def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFrame]:
+def claim_tables(case: Case, fidelity: str = "full") -> dict[str, pd.DataFrame]:
     """Every table the claims decidable at ``fidelity`` read, computed in-process.
 
     Parameters
     ----------
-    config : mapping
-        A whole (validated) configuration, as ``workflow/config/config.yaml``. Grid sizes are
-        read from it; coarsen a screen by overriding its grid keys.
+    case : Case
+        A whole configuration's case (:meth:`aeroservo.cases.Case.from_config`). Grid sizes
+        are its grids'; coarsen a screen by overriding the configuration's grid keys.
     fidelity : {"screen", "full"}
         See the module docstring.
 
@@ -117,34 +110,25 @@ def claim_tables(config: Mapping, fidelity: str = "full") -> dict[str, pd.DataFr
         :func:`tables_at`.
     """
     _check_fidelity(fidelity)
-    c = config
-    sections = {"airfoil": c["airfoil"], "assumptions": c["assumptions"]}
-    sweep = {"sweep_points": c["stability"]["sweep_points"]}
-    out = {}
-    out["fig02_crossings"], out["fig02_boundaries"] = open_loop_tables(
-        c["open_loop"]["aircraft"], aircraft=c["aircraft"], **sections, **sweep)
+    grids, out = case.grids, {}
+    out["fig02_crossings"], out["fig02_boundaries"] = open_loop_tables(case.aircraft, grids["open_loop.aircraft"])
     out["fig06_open_loop_crossings"], out["fig06_open_loop_boundaries"] = open_loop_tables(
-        c["open_loop"]["airfoil"], **sections, **sweep)
+        case.airfoil, grids["open_loop.airfoil"])
     for fig, model in COST_GRID_FIGURES.items():
-        grid = c["cost_grid"][model]
-        out[f"{fig}_cost"] = cost_grid_table(grid, model, aircraft=c["aircraft"], control=c["control"], **sections)
-        out[f"{fig}_open_loop_boundaries"] = open_loop_summary(grid, model, aircraft=c["aircraft"], **sections,
-                                                               **sweep)
-    for U_des in c["closed_loop"]["U_des"]:
-        crossings, boundaries = closed_loop_tables(c["closed_loop"], control=c["control"], U_des=U_des, **sections,
-                                                   **sweep)
+        grid = grids[f"cost_grid.{model}"]
+        out[f"{fig}_cost"] = cost_grid_table(case.model(model), grid)
+        out[f"{fig}_open_loop_boundaries"] = open_loop_summary(case.model(model), grid)
+    for U_des in grids["closed_loop"].U_des:
+        crossings, boundaries = closed_loop_tables(case.airfoil, grids["closed_loop"], U_des)
         out[closed_loop_table_id(U_des, "crossings")] = crossings
         out[closed_loop_table_id(U_des, "boundaries")] = boundaries
-    out["fig04_poles_zeros"] = pole_zero_table(c["pole_zero"]["aircraft"], aircraft=c["aircraft"], **sections)
+    out["fig04_poles_zeros"] = pole_zero_table(case.aircraft, grids["pole_zero.aircraft"])
     cycles = 0 if fidelity == "screen" else None
     for run, name in HISTORY_TABLES.items():
-        out[name] = tailoring_history(c["tailoring"][run], control=c["control"], max_cycles=cycles,
-                                      aircraft=c["aircraft"] if run == "aircraft" else None,
-                                      stability=c["stability"], **sections)
+        out[name] = tailoring_history(case.model(run), max_cycles=cycles)
     if fidelity == "full":
-        out["fig08_poles_zeros"] = pole_zero_table(c["pole_zero"]["airfoil"], history=out[HISTORY_TABLES["airfoil"]],
-                                                   **sections)
-        out["fig12_poles_zeros"] = pole_zero_table(c["tailoring"]["pole_zero_aircraft"], aircraft=c["aircraft"],
-                                                   run=c["tailoring"]["aircraft"],
-                                                   history=out[HISTORY_TABLES["aircraft"]], **sections)
+        out["fig08_poles_zeros"] = pole_zero_table(case.airfoil, grids["pole_zero.airfoil"],
+                                                   out[HISTORY_TABLES["airfoil"]])
+        out["fig12_poles_zeros"] = pole_zero_table(case.aircraft, grids["tailoring.pole_zero_aircraft"],
+                                                   out[HISTORY_TABLES["aircraft"]], final_structure=True)
     return out

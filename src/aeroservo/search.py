@@ -352,10 +352,11 @@ def claims_evaluator(config: Mapping, fidelity: str) -> pd.DataFrame:
         :data:`CLAIM_COLUMNS`, one row per claim (those without evidence too: the search
         leaves ``claims.unscored`` out of its scores and reports them).
     """
+    from .cases import Case
     from .claims import claim_context, claims_at, score_claims
     from .evaluation import claim_tables
 
-    tables = claim_tables(config, fidelity)
+    tables = claim_tables(Case.from_config(config), fidelity)
     scores = score_claims(tables, claim_context(config), ids=claims_at(fidelity))
     return scores.rename(columns={"discrepancy [-]": "discrepancy"})
 

@@ -24,12 +24,13 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import yaml
 
 from aeroservo import costs, products
-from aeroservo.cases import airfoil_from_config, control_settings, grid_values
+from aeroservo.cases import Grid, ModelCase, grid_values
 from aeroservo.control import closed_loop_root_locus, design_law
 from aeroservo.evaluation import tailoring_history
 from aeroservo.flutter import exact_flutter_table
@@ -87,9 +88,9 @@ def boundary_costs(c, repeat):
     for model, grid in (("airfoil", {**c["open_loop"]["airfoil"], "a_e": {"start": -0.6, "stop": 0.2, "num": 21}}),
                         ("aircraft", {**c["open_loop"]["aircraft"], "a_e": {"start": -0.6, "stop": 0.2, "num": 7}})):
         calls = grid["a_e"]["num"] * len(grid.get("tail_ratio", [None]))
-        aircraft = c["aircraft"] if model == "aircraft" else None
-        per = [best(repeat, lambda s=s: products.open_loop_tables(grid, c["airfoil"], c["assumptions"], aircraft,
-                                                                   sweep_points=s)) / calls for s in SWEEPS]
+        case = ModelCase.from_config(c, model)
+        per = [best(repeat, lambda s=s: products.open_loop_tables(replace(case, sweep_points=s), Grid.from_config(grid)))
+               / calls for s in SWEEPS]
         slope = (per[1] - per[0]) / (SWEEPS[1] - SWEEPS[0])
         found[f"boundaries_{model}"] = per[0] - SWEEPS[0] * slope
         found[f"boundaries_{model}_sweep_point"] = slope
@@ -100,13 +101,12 @@ def closed_loop_costs(c, repeat, found):
     """A closed-loop a_e (its law and boundaries, the sweep counted apart) and an exact-flutter section."""
     grid = {**c["closed_loop"], "a_e": {"start": -0.6, "stop": 0.2, "num": 21}}
     s = SWEEPS[0]
-    t = best(repeat, lambda: products.closed_loop_tables(grid, c["airfoil"], c["assumptions"], c["control"], 6.0,
-                                                         sweep_points=s))
+    case = replace(ModelCase.from_config(c, "airfoil"), sweep_points=s)
+    t = best(repeat, lambda: products.closed_loop_tables(case, Grid.from_config(grid), 6.0))
     found["closed_loop_airfoil"] = t / 21 - s * found["boundaries_airfoil_sweep_point"]
     open_grid = {**c["open_loop"]["airfoil"], "a_e": grid["a_e"]}
-    _, jones = products.open_loop_tables(open_grid, c["airfoil"], c["assumptions"], sweep_points=s)
-    model = airfoil_from_config(c["airfoil"], c["assumptions"])
-    found["exact_flutter_section"] = best(repeat, lambda: exact_flutter_table(model, jones, open_grid["U_max"])) / 21
+    _, jones = products.open_loop_tables(case, Grid.from_config(open_grid))
+    found["exact_flutter_section"] = best(repeat, lambda: exact_flutter_table(case.model, jones, open_grid["U_max"])) / 21
 
 
 def grid_costs(c, repeat, found):
@@ -114,17 +114,16 @@ def grid_costs(c, repeat, found):
     for model in ("airfoil", "aircraft"):
         grid = c["cost_grid"][model]
         points = grid["a_e"]["num"] * grid["U_des"]["num"]
-        aircraft = c["aircraft"] if model == "aircraft" else None
+        case = ModelCase.from_config(c, model)
         found[f"cost_grid_point_{model}"] = best(repeat, lambda: products.cost_grid_table(
-            grid, model, c["airfoil"], aircraft, c["assumptions"], c["control"])) / points
+            case, Grid.from_config(grid))) / points
         pz = {**c["pole_zero"][model], "a_e": [-0.4]}
         count = pz["U"]["num"] * len(pz["outputs"])
         found[f"pole_zero_point_{model}"] = best(repeat, lambda: products.pole_zero_table(
-            pz, c["airfoil"], c["assumptions"], aircraft)) / count
-    model = airfoil_from_config(c["airfoil"], c["assumptions"])
-    settings = control_settings(c["control"], c["assumptions"], model)
-    designed, law = design_law(model, c["tailoring"]["airfoil"]["design0"], settings["Q"], settings["R"],
-                               weighting=settings["weighting"])
+            case, Grid.from_config(pz))) / count
+    airfoil = ModelCase.from_config(c, "airfoil")
+    designed, law = design_law(airfoil.model, c["tailoring"]["airfoil"]["design0"], airfoil.lqr.Q, airfoil.lqr.R,
+                               weighting=airfoil.lqr.weighting)
     U = grid_values(c["tailoring"]["root_locus"]["airfoil_U"])
     found["root_locus_point"] = best(repeat, lambda: closed_loop_root_locus(designed, law.G, U)) / U.size
 
@@ -134,14 +133,13 @@ def tailoring_costs(c, repeat, found, cycles=3):
     for model in ("airfoil", "aircraft"):
         per_row = {}
         for speeds in (c["tailoring"][model]["settings"]["speeds"], [2, 3, 4]):
-            run = copy.deepcopy(c["tailoring"][model])
-            run["settings"]["speeds"] = speeds
-            aircraft = c["aircraft"] if model == "aircraft" else None
+            changed = copy.deepcopy(c)
+            changed["tailoring"][model]["settings"]["speeds"] = speeds
+            case = ModelCase.from_config(changed, model)
             rows = []
 
             def one():
-                rows.append(len(tailoring_history(run, c["airfoil"], c["assumptions"], c["control"], aircraft,
-                                                  max_cycles=cycles, stability=c["stability"])))
+                rows.append(len(tailoring_history(case, max_cycles=cycles)))
             per_row[len(speeds)] = best(repeat, one) / rows[-1]
         (n1, t1), (n2, t2) = sorted(per_row.items())
         speed = (t2 - t1) / (n2 - n1)
@@ -162,9 +160,9 @@ def figure_cost(c, repeat, found):
 
     from aeroservo.plots import cost_contour_plot
 
-    grid = c["cost_grid"]["airfoil"]
-    cost = products.cost_grid_table(grid, "airfoil", c["airfoil"], None, c["assumptions"], c["control"])
-    bounds = products.open_loop_summary(grid, "airfoil", c["airfoil"], None, c["assumptions"])
+    case, grid = ModelCase.from_config(c, "airfoil"), Grid.from_config(c["cost_grid"]["airfoil"])
+    cost = products.cost_grid_table(case, grid)
+    bounds = products.open_loop_summary(case, grid)
     with tempfile.TemporaryDirectory() as tmp:
         def draw():
             fig = cost_contour_plot(cost, bounds, title="Fig. 5")

@@ -32,7 +32,7 @@ from pathlib import Path
 import yaml
 
 from aeroservo import claims, evaluation, products
-from aeroservo.cases import airfoil_from_config, control_settings
+from aeroservo.cases import Case, ModelCase
 from aeroservo.control import closed_loop_boundaries
 
 CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
@@ -73,14 +73,13 @@ def screen_preset(config: dict) -> dict:
 
 
 def candidate(config: dict, fidelity: str):
-    tables = evaluation.claim_tables(config, fidelity)
+    tables = evaluation.claim_tables(Case.from_config(config), fidelity)
     return claims.score_claims(tables, {"omega_h": config["airfoil"]["omega_h"]}, claims.claims_at(fidelity))
 
 
 def baseline(config: dict) -> None:
-    model = airfoil_from_config(config["airfoil"], config["assumptions"])
-    closed_loop_boundaries([model], [{"a_e [-]": model.a_e}], 6.0, 15.0,
-                           **control_settings(config["control"], config["assumptions"], model))
+    case = ModelCase.from_config(config, "airfoil", ["lqr"])
+    closed_loop_boundaries([case.model], [{"a_e [-]": case.model.a_e}], 6.0, 15.0, **case.lqr.kwargs())
 
 
 def cpu_seconds(function, *args, repeat: int = 1) -> float:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import yaml
 
+from aeroservo.cases import ModelCase
 from aeroservo.evaluation import tailoring_history
 
 CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
@@ -25,8 +26,7 @@ def main(argv):
         c["assumptions"][name]["value"] = yaml.safe_load(value)
     for run in ("airfoil", "aircraft"):
         t0 = time.process_time()
-        h = tailoring_history(c["tailoring"][run], c["airfoil"], c["assumptions"], c["control"],
-                              c["aircraft"] if run == "aircraft" else None, stability=c.get("stability"))
+        h = tailoring_history(ModelCase.from_config(c, run))
         last = h.iloc[-1]
         params = c["tailoring"][run]["settings"]["parameters"]
         print(f"{run} {' '.join(argv) or 'default'}: cycles reached {int(last['cycle'])}, "

@@ -24,16 +24,10 @@ from aeroservo.workflow import job as _job  # noqa: E402
 JOB = _job.JOB  # the shell command of every rule that runs an adapter script
 
 
-from aeroservo.cases import (
-    aircraft_from_config,
-    airfoil_from_config,
-    check_assumption_ranges,
-    tailoring_settings,
-)  # noqa: E402
+from aeroservo.cases import Case, case_config  # noqa: E402
 from aeroservo.search import (
     deep_merge,
 )  # noqa: E402 - one definition, shared with the search
-from aeroservo.tailoring import validate_settings  # noqa: E402
 from aeroservo.products import COST_GRID_FIGURES  # noqa: E402
 from aeroservo.claims import claim_context  # noqa: E402
 from aeroservo.contracts import udes_label  # noqa: E402
@@ -70,29 +64,10 @@ PRODUCT_FIGURES = {
 
 
 def check_models(cfg, where):
-    """Build every model a configuration defines, so a bad value fails at start-up naming its key."""
+    """Build the case a configuration defines (aeroservo.cases.Case.from_config, which checks it),
+    so a bad value fails at start-up naming its key."""
     try:
-        check_assumption_ranges(cfg["assumptions"])
-        airfoil = airfoil_from_config(cfg["airfoil"], cfg["assumptions"])
-        aircraft = aircraft_from_config(
-            cfg["airfoil"], cfg["aircraft"], cfg["assumptions"]
-        )
-        for run, model in (("airfoil", airfoil), ("aircraft", aircraft)):
-            entry = cfg["tailoring"][run]
-            try:
-                validate_settings(
-                    model,
-                    entry["design0"],
-                    tailoring_settings(
-                        entry,
-                        cfg["control"],
-                        cfg["assumptions"],
-                        model,
-                        cfg["stability"],
-                    ),
-                )
-            except ValueError as error:
-                raise ValueError(f"tailoring.{run}: {error}") from None
+        Case.from_config(cfg)
     except (ValueError, TypeError) as error:
         raise WorkflowError(f"{where}: invalid model configuration: {error}") from None
 
@@ -286,6 +261,28 @@ def cfg(*keys):
         for key in keys:
             node = node[key]
         return node
+
+    return lookup
+
+
+def case_entry(config, kind, parts=()):
+    """What the ``kind`` model's case with ``parts`` reads of ``config`` (aeroservo.cases.case_config),
+    as a job's ``ModelCase.from_config(**params.case)`` takes it."""
+    return {
+        "config": case_config(config, kind, parts),
+        "kind": kind,
+        "parts": list(parts),
+    }
+
+
+def case_params(kind, *parts):
+    """A params function: :func:`case_entry` of the output's study. A job gets only what its case
+    reads, so a change elsewhere (an aircraft-only assumption, for an airfoil job) does not rerun
+    it. ``kind`` may be a function of the wildcards."""
+
+    def lookup(wildcards):
+        model = kind(wildcards) if callable(kind) else kind
+        return case_entry(STUDIES[wildcards.root]["config"], model, parts)
 
     return lookup
 

@@ -27,11 +27,7 @@ rule cost_grid_chunk:
         **job_params(
             "cost_grid_chunk",
             grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
-            model=lambda w: COST_GRID_MODEL[w.fig],
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
-            control=cfg("control"),
+            case=case_params(lambda w: COST_GRID_MODEL[w.fig], "lqr"),
         ),
     shell:
         JOB
@@ -60,12 +56,7 @@ rule cost_grid:
         **job_params(
             "cost_grid",
             grid=lambda w: cfg("cost_grid", COST_GRID_MODEL[w.fig])(w),
-            model=lambda w: COST_GRID_MODEL[w.fig],
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
-            control=cfg("control"),
-            sweep_points=cfg("stability", "sweep_points"),
+            case=case_params(lambda w: COST_GRID_MODEL[w.fig], "lqr", "stability"),
         ),
     shell:
         JOB
@@ -88,9 +79,7 @@ rule aircraft_pole_zero:
         **job_params(
             "aircraft_pole_zero",
             grid=cfg("pole_zero", "aircraft"),
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
+            case=case_params("aircraft"),
         ),
     shell:
         JOB
@@ -114,8 +103,7 @@ rule airfoil_pole_zero:
         **job_params(
             "airfoil_pole_zero",
             grid=cfg("pole_zero", "airfoil"),
-            airfoil=cfg("airfoil"),
-            assumptions=cfg("assumptions"),
+            case=case_params("airfoil"),
         ),
     shell:
         JOB
@@ -138,11 +126,9 @@ rule lqr_weighting_study:
         **job_params(
             "lqr_weighting_study",
             study=cfg("weighting_study"),
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
-            control=cfg("control"),
-            stability=cfg("stability"),
+            airfoil=case_params("airfoil", "stability"),
+            aircraft=case_params("aircraft"),
+            X0=cfg("control", "X0"),
         ),
     shell:
         JOB

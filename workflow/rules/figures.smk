@@ -23,9 +23,7 @@ rule fig01:
     params:
         **job_params(
             "fig01",
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
+            case=case_params("aircraft"),
             tail_ratio=cfg("schematic", "tail_ratio"),
         ),
     shell:

@@ -22,10 +22,7 @@ rule aircraft_open_loop_boundaries:
         **job_params(
             "aircraft_open_loop_boundaries",
             grid=cfg("open_loop", "aircraft"),
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
-            sweep_points=cfg("stability", "sweep_points"),
+            case=case_params("aircraft", "stability"),
         ),
     shell:
         JOB
@@ -70,10 +67,7 @@ for _root, _study in STUDIES.items():
                 closed_grid=_config["closed_loop"],
                 # the design speeds as their file names carry them, in the order of `closed`
                 U_des=[float(udes) for udes in _udes],
-                airfoil=_config["airfoil"],
-                assumptions=_config["assumptions"],
-                control=_config["control"],
-                sweep_points=_config["stability"]["sweep_points"],
+                case=case_entry(_config, "airfoil", ["lqr", "stability"]),
             ),
         shell:
             JOB

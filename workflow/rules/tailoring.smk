@@ -21,12 +21,8 @@ rule airfoil_tailoring:
     params:
         **job_params(
             "airfoil_tailoring",
-            run=cfg("tailoring", "airfoil"),
+            case=case_params("airfoil", "tailoring"),
             U=cfg("tailoring", "root_locus", "airfoil_U"),
-            airfoil=cfg("airfoil"),
-            assumptions=cfg("assumptions"),
-            control=cfg("control"),
-            stability=cfg("stability"),
         ),
     shell:
         JOB
@@ -52,14 +48,9 @@ rule aircraft_tailoring:
     params:
         **job_params(
             "aircraft_tailoring",
-            run=cfg("tailoring", "aircraft"),
+            case=case_params("aircraft", "tailoring"),
             U=cfg("tailoring", "root_locus", "aircraft_U"),
             grid=cfg("tailoring", "pole_zero_aircraft"),
-            airfoil=cfg("airfoil"),
-            aircraft=cfg("aircraft"),
-            assumptions=cfg("assumptions"),
-            control=cfg("control"),
-            stability=cfg("stability"),
         ),
     shell:
         JOB

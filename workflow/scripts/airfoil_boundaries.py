@@ -8,7 +8,7 @@ file), so its numbers are those a job of its own would compute from them.
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import airfoil_from_config
+from aeroservo.cases import Grid, ModelCase
 from aeroservo.flutter import exact_flutter_table
 from aeroservo.products import closed_loop_tables, open_loop_tables
 
@@ -16,11 +16,13 @@ log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
 out = snakemake.output  # noqa: F821
 
-crossings, summary = open_loop_tables(p.open_grid, p.airfoil, p.assumptions, sweep_points=p.sweep_points)
+case = ModelCase.from_config(**p.case)
+open_grid, closed_grid = Grid.from_config(p.open_grid), Grid.from_config(p.closed_grid)
+crossings, summary = open_loop_tables(case, open_grid)
 adapter.write_boundaries(log, crossings, summary, out.open_crossings, out.open_boundaries, what="open loop: ")
 
 jones = pd.read_csv(out.open_boundaries)
-table = exact_flutter_table(airfoil_from_config(p.airfoil, p.assumptions), jones, p.open_grid["U_max"])
+table = exact_flutter_table(case.model, jones, open_grid.U_max)
 log.info("exact flutter: %d a_e values; status counts %s; max |difference| %.6g", len(table),
          table["status"].value_counts().to_dict(), table["difference [-]"].abs().max())
 adapter.write_csv(table, out.exact_flutter)
@@ -29,8 +31,7 @@ adapter.write_csv(table, out.exact_flutter)
 if len(out.closed) != 2 * len(p.U_des):
     raise ValueError(f"{len(p.U_des)} design speeds for {len(out.closed)} closed-loop files")
 for U_des, crossings_path, boundaries_path in zip(p.U_des, out.closed[0::2], out.closed[1::2]):
-    crossings, summary = closed_loop_tables(p.closed_grid, p.airfoil, p.assumptions, p.control, U_des,
-                                            sweep_points=p.sweep_points)
+    crossings, summary = closed_loop_tables(case, closed_grid, U_des)
     bad = summary[summary["lqr_status"] != "ok"]
     log.info("closed loop, U_des = %g: %d designs, %d crossings; statuses other than ok:\n%s", U_des, len(summary),
              len(crossings), bad[["a_e [-]", "lqr_status"]].to_string())

@@ -5,6 +5,7 @@ import pandas as pd
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
 from aeroservo.answer import ANSWER_TABLES, RUN_TABLES, aircraft_answer, airfoil_answer, answer_configs
+from aeroservo.cases import Case
 from aeroservo.supported import check_supported, compared_ids
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
@@ -18,7 +19,8 @@ summary = pd.read_csv(inp.summary, keep_default_na=False, na_values={"value": ["
 configs = answer_configs(config, dims, supported, summary)
 compared = compared_ids(supported)
 log.info("%s run: %d candidates (%s), %s side by side", p.run, len(configs), list(configs), compared)
-tables = (airfoil_answer if p.run == "airfoil" else aircraft_answer)(configs, compared)
+cases = {cid: Case.from_config(c) for cid, c in configs.items()}
+tables = (airfoil_answer if p.run == "airfoil" else aircraft_answer)(cases, compared)
 for fig in RUN_TABLES[p.run]:
     table = tables[ANSWER_TABLES[fig]]
     adapter.write_csv(table, snakemake.output[fig])  # noqa: F821

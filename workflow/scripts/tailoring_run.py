@@ -6,19 +6,20 @@ Those tables are computed from the history as written (read back from its file),
 numbers a job of their own would compute from it.
 """
 from aeroservo.workflow import adapter
+from aeroservo.cases import Grid, ModelCase, grid_values
 from aeroservo.evaluation import tailoring_history
 from aeroservo.products import pole_zero_table, root_locus_table
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
 out = snakemake.output  # noqa: F821
-aircraft = p.get("aircraft")
-history = tailoring_history(p.run, p.airfoil, p.assumptions, p.control, aircraft=aircraft, stability=p.stability)
+case = ModelCase.from_config(**p.case)
+history = tailoring_history(case)
 log.info("stopped after %d cycles: %s; final design %s", len(history) - 1, history["stop_reason"].iloc[-1],
-         history.iloc[-1][list(p.run["design0"])].to_dict())
+         history.iloc[-1][list(case.run.design0)].to_dict())
 history = adapter.write_csv_read_back(history, out.history)
 
-loci, laws = root_locus_table(p.run, p.U, p.airfoil, p.assumptions, p.control, history, aircraft=aircraft)
+loci, laws = root_locus_table(case, grid_values(p.U), history)
 for label, law in laws.items():
     log.info("%s design: LQR %s", label, law.status)
     if not law.ok:
@@ -26,5 +27,5 @@ for label, law in laws.items():
 adapter.write_csv(loci, out.root_locus)
 
 if "poles_zeros" in out.keys():
-    poles_zeros = pole_zero_table(p.grid, p.airfoil, p.assumptions, aircraft=aircraft, run=p.run, history=history)
+    poles_zeros = pole_zero_table(case, Grid.from_config(p.grid), history, final_structure=True)
     adapter.write_poles_zeros(log, poles_zeros, out.poles_zeros)
