@@ -43,7 +43,9 @@ def test_counter_skips_docstrings_and_comments():
     assert function_lengths(source) == {"f@1": 4}
 
 
-@pytest.mark.parametrize("path", sorted(SRC.glob("*.py")), ids=lambda p: p.name)
+# the package's modules and its subpackages' (claims/, workflow/)
+@pytest.mark.parametrize("path", sorted(SRC.glob("*.py")) + sorted(SRC.glob("*/*.py")),
+                         ids=lambda p: p.relative_to(SRC).as_posix())
 def test_no_function_over_limit(path):
     too_long = {name: n for name, n in function_lengths(path.read_text()).items() if n > MAX_CODE_LINES}
-    assert not too_long, f"{path.name}: functions over {MAX_CODE_LINES} lines of code: {too_long}"
+    assert not too_long, f"{path.relative_to(SRC)}: functions over {MAX_CODE_LINES} lines of code: {too_long}"

@@ -16,6 +16,24 @@ import aeroservo
 from aeroservo import cli
 
 ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "src" / "aeroservo"
+
+
+def _module_files():
+    """Every module of the package but the pipeline's plumbing (aeroservo.workflow): ``*.py`` and
+    the files of each subpackage of ``aeroservo._SUBMODULES`` (``claims/*.py``)."""
+    subpackages = sorted(PACKAGE / name for name in aeroservo._SUBMODULES if (PACKAGE / name).is_dir())
+    return sorted(PACKAGE.glob("*.py")) + [path for folder in subpackages for path in sorted(folder.glob("*.py"))]
+
+
+def _package_of(path):
+    """The subpackage of aeroservo the module file ``path`` is in (``"claims"``), or ``""``."""
+    return "" if path.parent == PACKAGE else ".".join(path.parent.relative_to(PACKAGE).parts)
+
+
+def _name(path):
+    """``path`` as the tests name it: relative to the package (``claims/records.py``)."""
+    return str(path.relative_to(PACKAGE))
 
 
 def _run_python(code, cwd):
@@ -68,17 +86,27 @@ def test_every_public_name_and_submodule_resolves():
 
 
 def test_every_module_of_the_package_is_a_listed_submodule():
-    files = {p.stem for p in (ROOT / "src" / "aeroservo").glob("*.py")} - {"__init__"}
-    assert files == aeroservo._SUBMODULES
+    files = {p.stem for p in PACKAGE.glob("*.py")} - {"__init__"}
+    subpackages = {p.parent.name for p in PACKAGE.glob("*/__init__.py")} - {"workflow"}  # the plumbing
+    assert files | subpackages == aeroservo._SUBMODULES
+    assert not files & subpackages
+
+
+def test_the_module_files_of_the_tests_include_the_claims_subpackage():
+    names = {_name(path) for path in _module_files()}
+    assert {"claims/__init__.py", "claims/records.py", "contracts.py"} <= names
+    assert not any(name.startswith("workflow/") for name in names)
 
 
 def test_every_relative_import_of_a_name_from_the_package_names_a_module():
     """common.smk's src() reads ``from . import x`` as module x.py (a rule input); ``from . import
     __version__`` stopped every Snakemake start-up with a FileNotFoundError."""
-    found = {(path.name, alias.name) for path in (ROOT / "src" / "aeroservo").glob("*.py")
+    modules = {_name(path).removesuffix(".py").replace("/", ".") for path in _module_files()}
+    found = {(_name(path), alias.name) for path in _module_files()
              for node in ast.walk(ast.parse(path.read_text()))
              if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module is None
-             for alias in node.names if alias.name not in aeroservo._SUBMODULES}
+             for alias in node.names
+             if ".".join(filter(None, (_package_of(path), alias.name))) not in modules | aeroservo._SUBMODULES}
     assert not found, f"import these by module, or absolutely (`import aeroservo`): {sorted(found)}"
 
 
@@ -87,11 +115,12 @@ KNOWN_PRIVATE_USES = set()
 
 
 def _private_uses(path):
-    """``from .x import _y`` and ``x._y`` for sibling modules ``x`` imported by ``path``."""
+    """``from .x import _y`` (``..x`` in a subpackage) and ``x._y`` for sibling modules ``x``
+    imported by ``path``."""
     tree = ast.parse(path.read_text())
     siblings, uses = set(), set()
     for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and node.level == 1:
+        if isinstance(node, ast.ImportFrom) and node.level >= 1:
             names = [a.name for a in node.names]
             uses |= {f"{node.module}.{n}" for n in names if node.module and n.startswith("_")}
             if node.module is None:
@@ -100,11 +129,11 @@ def _private_uses(path):
         if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in siblings
                 and node.attr.startswith("_") and not node.attr.startswith("__")):
             uses.add(f"{node.value.id}.{node.attr}")
-    return {(path.name, use) for use in uses}
+    return {(_name(path), use) for use in uses}
 
 
 def test_no_module_uses_another_modules_private_names():
-    found = set().union(*(_private_uses(p) for p in (ROOT / "src" / "aeroservo").glob("*.py")))
+    found = set().union(*(_private_uses(p) for p in _module_files()))
     assert found == KNOWN_PRIVATE_USES
 
 
@@ -130,8 +159,8 @@ def test_the_csv_finder_sees_code_and_skips_docstrings():
 
 
 def test_no_data_file_name_in_src_outside_the_command():
-    found = {(path.name, line, text) for path in (ROOT / "src" / "aeroservo").glob("*.py")
-             if path.name not in FILE_NAMING_MODULES for line, text in _csv_literals(path.read_text())}
+    found = {(_name(path), line, text) for path in _module_files()
+             if _name(path) not in FILE_NAMING_MODULES for line, text in _csv_literals(path.read_text())}
     assert not found, f"file names in src (use a table id of aeroservo.contracts): {sorted(found)}"
 
 
@@ -190,7 +219,8 @@ def test_a_wheel_builds_and_installs_in_a_fresh_venv(tmp_path):
     wheel, = wheels.glob("aeroservo-*.whl")
     with zipfile.ZipFile(wheel) as archive:
         names = set(archive.namelist())
-    modules = {f"aeroservo/{p.name}" for p in (ROOT / "src" / "aeroservo").glob("*.py")}
+    modules = {f"aeroservo/{p.relative_to(PACKAGE).as_posix()}" for p in PACKAGE.rglob("*.py")
+               if "__pycache__" not in p.parts}
     assert modules <= names, sorted(modules - names)
     assert "aeroservo/aeroservo.mplstyle" in names  # the figure style (aeroservo.style.STYLE)
     assert f"aeroservo-{PYPROJECT['version']}.dist-info/licenses/LICENSE" in names, sorted(names)
@@ -208,13 +238,16 @@ def test_a_wheel_builds_and_installs_in_a_fresh_venv(tmp_path):
     assert (venv / "bin" / "aeroservo").is_file()  # the console script (its numerics need the lock's packages)
 
 
-def _ast_sibling_imports(text):
+def _ast_sibling_imports(text, package=""):
+    """What :func:`aeroservo.workflow.sources.sibling_imports` should give, from the syntax tree: a
+    relative import resolved from ``package`` (``from .x.y import z`` in ``claims``: ``claims.x``)."""
     found = set()
+    parts = package.split(".") if package else []
     for node in ast.walk(ast.parse(text)):
-        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module is None:
-            found.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.level == 1:
-            found.add(node.module.split(".")[0])
+        if isinstance(node, ast.ImportFrom) and node.level >= 1:
+            base = parts[:len(parts) + 1 - node.level]
+            names = [alias.name for alias in node.names] if node.module is None else [node.module.split(".")[0]]
+            found.update(".".join([*base, name]) for name in names)
         elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("aeroservo."):
             found.add(node.module.split(".")[1])
     return found
@@ -225,9 +258,22 @@ def test_the_rule_inputs_import_scan_reads_what_python_imports():
     (aeroservo.workflow.sources), not a parse: it must give what the syntax tree gives."""
     from aeroservo.workflow.sources import sibling_imports
 
-    differ = {path.name: sibling_imports(path.read_text()) ^ _ast_sibling_imports(path.read_text())
-              for path in sorted((ROOT / "src" / "aeroservo").glob("*.py"))}
+    differ = {_name(path): sibling_imports(path.read_text(), _package_of(path))
+              ^ _ast_sibling_imports(path.read_text(), _package_of(path)) for path in _module_files()}
     assert not {name: d for name, d in differ.items() if d}
+    assert sibling_imports((PACKAGE / "claims" / "__init__.py").read_text(), "claims") >= {"claims.records"}
+
+
+def test_the_import_scan_resolves_a_subpackage_s_relative_imports():
+    from aeroservo.workflow.sources import sibling_imports
+
+    text = ("from .records import Claim\nfrom . import tables\nfrom ..contracts import x\n"
+            "from .. import ridges\ndef f():\n    from ..evaluation import (\n        a,\n        b,\n    )\n")
+    expected = {"claims.records", "claims.tables", "contracts", "ridges", "evaluation"}
+    assert sibling_imports(text, "claims") == _ast_sibling_imports(text, "claims") == expected
+    assert sibling_imports("from .claims.records import Claim\n") == {"claims"}  # its __init__ imports the rest
+    with pytest.raises(ValueError, match="beyond the package"):
+        sibling_imports("from ... import x\n", "claims")
 
 
 def test_every_data_file_of_the_package_is_a_rule_input_of_its_reader():

@@ -116,7 +116,9 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
         "aeroservo.mplstyle": figure_rules | {"answer_figures", "fig01", "rulegraph"},
         "tailoring.py": tailoring_products,
         # the answer's tables build candidates through aeroservo.search, which imports the claims
-        "claims.py": {"claims", "report", "answer_airfoil", "answer_aircraft", "answer_figures", "verify_data"},
+        # (a module of the subpackage aeroservo.claims: its __init__ imports every one)
+        "claims/records.py": {"claims", "report", "answer_airfoil", "answer_aircraft", "answer_figures",
+                              "verify_data"},
         "rulegraph.py": {"rulegraph", "report"},
         # the oracle's table beside Fig. 6's open-loop curves, written by the job of Fig. 6's tables
         # (which the claims read)

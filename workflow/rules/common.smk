@@ -305,17 +305,26 @@ def study_title(text):
 
 @functools.cache
 def _imports(source_name):
-    """Sibling modules of aeroservo imported by the module ``source_name``.
+    """The file of the module ``source_name`` of aeroservo and the sibling modules it imports.
 
-    Cached: every rule asks for its modules (aeroservo.workflow.sources reads them).
+    A name is dotted below aeroservo: ``stability`` is ``stability.py``, a subpackage ``claims`` its
+    ``claims/__init__.py`` and ``claims.records`` its module ``claims/records.py``; the imports are
+    named the same way (aeroservo.workflow.sources.sibling_imports).
+    Cached: every rule asks for its modules.
     """
-    return sibling_imports((SRC_PACKAGE / f"{source_name}.py").read_text())
+    path = SRC_PACKAGE.joinpath(*source_name.split("."))
+    if path.is_dir():
+        path, package = path / "__init__.py", source_name
+    else:
+        path, package = path.with_suffix(".py"), source_name.rpartition(".")[0]
+    return path, sibling_imports(path.read_text(), package)
 
 
 def src(*names):
     """The src files that the modules ``names`` use, transitively, with the data files they read
     (aeroservo.workflow.sources.DATA_FILES): declared as rule inputs so that a change to a src
-    module reruns exactly the targets whose code imports it.
+    module reruns exactly the targets whose code imports it. A subpackage's files are its
+    ``__init__.py`` and the modules it imports.
     (``aeroservo/__init__.py`` only re-exports names and is deliberately not tracked.)
     """
     seen, todo = set(), list(names)
@@ -323,11 +332,11 @@ def src(*names):
         name = todo.pop()
         if name not in seen:
             seen.add(name)
-            todo.extend(_imports(name))
-    files = [f"{m}.py" for m in seen] + [
-        data for m in seen for data in DATA_FILES.get(m, ())
+            todo.extend(_imports(name)[1])
+    files = [_imports(m)[0] for m in seen] + [
+        SRC_PACKAGE / data for m in seen for data in DATA_FILES.get(m, ())
     ]
-    return sorted(str((SRC_PACKAGE / f).relative_to(ROOT)) for f in files)
+    return sorted(str(f.relative_to(ROOT)) for f in files)
 
 
 def workflow_modules(*names):

@@ -13,9 +13,9 @@ import re
 #: imports that module, as its source is (tests/test_package.py: every data file is listed).
 DATA_FILES = {"style": ("aeroservo.mplstyle",)}
 
-# `from . import a, b`, `from .x import y`, `from aeroservo.x import y` (parenthesised names too),
-# at any indentation (a function's lazy import counts)
-_IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.|aeroservo\.)(\w*)[\w.]*[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
+# `from . import a, b`, `from .x import y`, `from ..x import y` (in a subpackage), `from aeroservo.x
+# import y` (parenthesised names too), at any indentation (a function's lazy import counts)
+_IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.+|aeroservo\.)(\w*)[\w.]*[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
 
 
 def _names(listed: str) -> set:
@@ -27,23 +27,33 @@ def _names(listed: str) -> set:
     return names
 
 
-def sibling_imports(text: str) -> set:
+def sibling_imports(text: str, package: str = "") -> set:
     """The modules of ``aeroservo`` that the module source ``text`` imports.
 
     Parameters
     ----------
     text : str
         A module's source.
+    package : str, optional
+        The subpackage of ``aeroservo`` the module is in, as in ``aeroservo.<package>`` (``"claims"``
+        for ``claims/__init__.py`` and ``claims/records.py``); empty for a module of ``aeroservo``
+        itself. Relative imports are resolved from it.
 
     Returns
     -------
     set of str
-        Module names, as in ``aeroservo.<name>`` (``from . import x`` gives ``x``).
+        Module names, as in ``aeroservo.<name>``: ``from . import x`` gives ``x`` (in ``claims``:
+        ``claims.x``), ``from .x.y import z`` and ``from aeroservo.x.y import z`` give ``x`` (in
+        ``claims``, ``from .x import z`` gives ``claims.x`` and ``from ..x import z`` gives ``x``).
     """
     found = set()
     for prefix, module, listed in _IMPORT.findall(text):
-        if prefix == "." and not module:
-            found |= _names(listed)
-        else:
+        if prefix == "aeroservo.":
             found.add(module)
+            continue
+        parts = package.split(".") if package else []
+        if len(prefix) - 1 > len(parts):
+            raise ValueError(f"relative import {prefix}{module} reaches beyond the package aeroservo")
+        base = parts[:len(parts) + 1 - len(prefix)]
+        found |= {".".join([*base, name]) for name in (_names(listed) if not module else {module})}
     return found
