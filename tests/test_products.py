@@ -69,7 +69,7 @@ def test_screen_makes_the_screen_tables_only(screen):
 
 
 def test_screen_decides_every_screen_claim(screen):
-    scores = claims.score_claims(screen, claims.claim_context(CONFIG), claims.claims_at("screen"))
+    scores = claims.score_claims(screen, claims.claim_context(CASE), claims.claims_at("screen"))
     assert not (scores["verdict"] == "pending").any()
     assert scores["discrepancy [-]"].notna().all()
 

@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from aeroservo.workflow import adapter
+from aeroservo.cases import Case
 from aeroservo import claims
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -26,7 +27,7 @@ FIGURES_YAML = ROOT / "paper" / "figures.yaml"
 REPORT = ROOT / "results" / "report" / "report.html"
 from browser import dump_dom, require_chromium  # noqa: E402 (tests/)
 IN_CI = bool(os.environ.get("CI"))
-CONTEXT = claims.claim_context(yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text()))
+CONTEXT = claims.claim_context(Case.from_config(yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())))
 
 
 def _require(path: Path):

@@ -12,13 +12,14 @@ import yaml
 import pytest
 
 from aeroservo.workflow import adapter
+from aeroservo.cases import Case
 from aeroservo import claims
 from aeroservo.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
 from aeroservo.ridges import ridge_speed
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"
-CONTEXT = claims.claim_context(yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text()))
+CONTEXT = claims.claim_context(Case.from_config(yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())))
 RECORDED = pd.read_csv(ROOT / "paper" / "claims_recorded.csv", dtype=str, keep_default_na=False)
 
 

@@ -593,12 +593,15 @@ class Case:
         By config path (:data:`GRID_PATHS`).
     root_locus : dict of str to tuple
         Airspeeds of each run's root loci (Figs. 9, 13) [-], by model kind.
+    claims : dict
+        The assumptions the claim checks read (field ``claims.<name>``), by name.
     """
 
     airfoil: ModelCase
     aircraft: ModelCase
     grids: dict
     root_locus: dict
+    claims: dict
 
     @classmethod
     def from_config(cls, config: Mapping) -> "Case":
@@ -614,7 +617,7 @@ class Case:
         models = {kind: ModelCase.from_config(config, kind) for kind in MODEL_KINDS}
         grids = {path: Grid.from_config(_entry(config, path), path) for path in GRID_PATHS}
         loci = {kind: _axis(config["tailoring"]["root_locus"][f"{kind}_U"]) for kind in MODEL_KINDS}
-        return cls(models["airfoil"], models["aircraft"], grids, loci)
+        return cls(models["airfoil"], models["aircraft"], grids, loci, assumption_values(config["assumptions"], "claims"))
 
     def model(self, kind: str) -> ModelCase:
         """The ``kind`` model's case."""

@@ -356,8 +356,8 @@ def claims_evaluator(config: Mapping, fidelity: str) -> pd.DataFrame:
     from .claims import claim_context, claims_at, score_claims
     from .evaluation import claim_tables
 
-    tables = claim_tables(Case.from_config(config), fidelity)
-    scores = score_claims(tables, claim_context(config), ids=claims_at(fidelity))
+    case = Case.from_config(config)
+    scores = score_claims(claim_tables(case, fidelity), claim_context(case), ids=claims_at(fidelity))
     return scores.rename(columns={"discrepancy [-]": "discrepancy"})
 
 

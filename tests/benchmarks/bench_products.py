@@ -73,8 +73,9 @@ def screen_preset(config: dict) -> dict:
 
 
 def candidate(config: dict, fidelity: str):
-    tables = evaluation.claim_tables(Case.from_config(config), fidelity)
-    return claims.score_claims(tables, {"omega_h": config["airfoil"]["omega_h"]}, claims.claims_at(fidelity))
+    case = Case.from_config(config)
+    return claims.score_claims(evaluation.claim_tables(case, fidelity), claims.claim_context(case),
+                               claims.claims_at(fidelity))
 
 
 def baseline(config: dict) -> None:

@@ -64,10 +64,10 @@ PRODUCT_FIGURES = {
 
 
 def check_models(cfg, where):
-    """Build the case a configuration defines (aeroservo.cases.Case.from_config, which checks it),
-    so a bad value fails at start-up naming its key."""
+    """The case a configuration defines (aeroservo.cases.Case.from_config, which checks it), so
+    a bad value fails at start-up naming its key."""
     try:
-        Case.from_config(cfg)
+        return Case.from_config(cfg)
     except (ValueError, TypeError) as error:
         raise WorkflowError(f"{where}: invalid model configuration: {error}") from None
 
@@ -95,7 +95,7 @@ def load_studies():
         check_config(config, config_schema, "config")
     except ConfigError as error:
         raise WorkflowError(str(error)) from None
-    check_models(config, "config")
+    case = check_models(config, "config")
     # a study's target rule is named after it, so it must not take a pipeline rule's name
     rule_names = {"all"} | {
         m.group(1)
@@ -106,6 +106,7 @@ def load_studies():
         PAPER_ROOT: {
             "name": "paper",
             "config": config,
+            "case": case,
             "base": ["airfoil", "aircraft"],
             "products": sorted(PRODUCT_FIGURES["aircraft"]),
         }
@@ -151,7 +152,7 @@ def load_studies():
             check_config(merged, config_schema, f"{where}, merged onto the config")
         except ConfigError as error:
             raise WorkflowError(str(error)) from None
-        check_models(merged, where)
+        case = check_models(merged, where)
         base = [study["base"]]
         unknown = sorted(set(study["products"]) - set(PRODUCT_FIGURES[study["base"]]))
         if unknown:
@@ -162,6 +163,7 @@ def load_studies():
         studies[f"results/studies/{name}"] = {
             "name": name,
             "config": merged,
+            "case": case,
             "base": base,
             "products": study["products"],
             "description": study["description"],

@@ -47,7 +47,7 @@ rule claims:
     params:
         **job_params(
             "claims",
-            context=claim_context(config),
+            context=claim_context(STUDIES[PAPER_ROOT]["case"]),
             tables=CLAIM_TABLES,
         ),
     shell:

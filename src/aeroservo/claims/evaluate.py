@@ -13,19 +13,17 @@ from .catalogue import CLAIMS
 from .records import CLAIM_TABLE_COLUMNS, RECORDED_COLUMNS, RESULT_COLUMNS, SCORE_COLUMNS, VERDICTS, ClaimCheck
 
 
-def claim_context(config: Mapping) -> dict:
+def claim_context(case) -> dict:
     """What the checks read besides the tables: ``omega_h`` [rad/s] (frequency thresholds) and
     the assumptions whose field is ``claims.<name>`` (``envelope_from`` [-], the Fig. 6
     envelope's lower speed, paper/model.md §16.20).
 
     Parameters
     ----------
-    config : mapping
-        A full configuration (structure of ``workflow/config/config.yaml``).
+    case : Case
+        A whole configuration's case (:meth:`aeroservo.cases.Case.from_config`).
     """
-    from ..cases import assumption_values
-
-    return {"omega_h": config["airfoil"]["omega_h"], **assumption_values(config["assumptions"], "claims")}
+    return {"omega_h": case.airfoil.model.omega_h, **case.claims}
 
 
 def check_claim(claim_id: str, data: Mapping[str, pd.DataFrame | None], context: Mapping) -> ClaimCheck:
