@@ -86,10 +86,10 @@ def test_the_configured_sweep_points_reach_every_stability_check(monkeypatch):
     c, points = CONFIG, 37
     c = {**c, "stability": {"sweep_points": points}}
     tailoring_history(ModelCase.from_config(c, "airfoil"), max_cycles=0)
-    airfoil = model_from_config("airfoil", c["airfoil"], None, c["assumptions"])
-    aircraft = model_from_config("aircraft", c["airfoil"], c["aircraft"], c["assumptions"])
-    sweeps.key_results(airfoil, aircraft, X0=c["control"]["X0"], a_e=[-0.4, 0.0], sweep_points=points)
-    sweeps.weighting_study(airfoil, aircraft, ["omega_h"], X0=c["control"]["X0"], a_e=[-0.4, 0.0],
+    airfoil, aircraft = (ModelCase.from_config(c, kind, ["lqr", "stability"]) for kind in ("airfoil", "aircraft"))
+    sweeps.key_results(airfoil, aircraft, sweeps.KeyResultSettings(a_e=(-0.4, 0.0)),
+                       parts=[p for p in sweeps.KEY_RESULT_PARTS if not p.endswith("tailoring")])
+    sweeps.weighting_study(airfoil.model, aircraft.model, ["omega_h"], X0=c["control"]["X0"], a_e=[-0.4, 0.0],
                            sweep_points=points)
     assert len(seen) > 10 and set(seen) == {points}
 

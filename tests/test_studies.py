@@ -1,4 +1,5 @@
 """Parameter studies by configuration, chunked grids, and the assumptions sweep."""
+import copy
 import shutil
 import subprocess
 import sys
@@ -9,10 +10,10 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo import Aircraft, Airfoil
-from aeroservo.sweeps import key_results, sweep_table
+from aeroservo.sweeps import sweep_table
 
 ROOT = Path(__file__).resolve().parents[1]
+CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 
@@ -119,17 +120,27 @@ def test_sweep_table_reports_change_and_appearing_results():
     assert np.isnan(y.loc["flutter", "change"]) and y.loc["flutter", "appears"] == -1
 
 
-def test_key_results_reuse_a_part_only_for_the_same_inputs():
-    """An assumptions sweep's shared ``reuse`` gives each variant the rows a fresh call computes, and
-    computes again only the parts whose inputs the variant changes (here the aircraft's)."""
-    airfoil = Airfoil()
-    settings = dict(X0={"alpha_e": 0.1745, "alpha_e_dot": -0.07635}, a_e=[-0.4, -0.2, 0.0], U_max=15.0)
-    baseline, heavier = Aircraft(airfoil), Aircraft(airfoil, body_mass_ratio=2.0)
-    reuse = {}
-    first = key_results(airfoil, baseline, reuse=reuse, **settings)
-    parts = len(reuse)
-    second = key_results(airfoil, heavier, reuse=reuse, **settings)
-    pd.testing.assert_frame_equal(first, key_results(airfoil, baseline, **settings))
-    pd.testing.assert_frame_equal(second, key_results(airfoil, heavier, **settings))
+def test_a_sweep_reuses_a_key_result_part_only_for_the_same_case(monkeypatch):
+    """An assumptions sweep gives each variant the rows a fresh call computes, and computes again
+    only the parts whose restricted case the variant changes (here the aircraft's)."""
+    from aeroservo import sweeps
+    from aeroservo.cases import ModelCase
+
+    heavier = copy.deepcopy(CONFIG)
+    heavier["assumptions"]["body_mass_ratio"]["value"] = 2.0
+    variants = [tuple(ModelCase.from_config(c, kind) for kind in ("airfoil", "aircraft")) for c in (CONFIG, heavier)]
+    settings = sweeps.KeyResultSettings(a_e=(-0.4, -0.2, 0.0))
+    parts = [p for p in sweeps.KEY_RESULT_PARTS if not p.endswith("tailoring")]
+    computed, real = [], sweeps.key_result_rows
+
+    def spy(part, case, settings):
+        computed.append(part)
+        return real(part, case, settings)
+
+    monkeypatch.setattr(sweeps, "key_result_rows", spy)
+    first, second = sweeps.sweep_key_results(variants, settings, parts=parts)
+    assert computed == parts + ["aircraft open loop", "aircraft cost ridge"]  # the airfoil's three reused
+    monkeypatch.undo()
+    pd.testing.assert_frame_equal(first, sweeps.key_results(*variants[0], settings, parts=parts))
+    pd.testing.assert_frame_equal(second, sweeps.key_results(*variants[1], settings, parts=parts))
     assert not first["value"].equals(second["value"])  # the variant moves a result: a false reuse would show
-    assert len(reuse) == parts + 2  # the aircraft's open loop and cost ridge; the airfoil's three parts reused

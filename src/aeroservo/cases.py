@@ -449,6 +449,14 @@ class ModelCase:
         changes = {**tail, **structure}
         return self.model.with_(**changes) if changes else self.model
 
+    def only(self, parts) -> "ModelCase":
+        """This case with only the parts ``parts`` (as :meth:`from_config` builds them; the
+        others None): what a computation that reads those parts alone depends on, so two
+        cases equal after ``only`` give it bit-equal inputs."""
+        keep = _parts(parts)
+        return ModelCase(self.kind, self.model, *(getattr(self, f) if p in keep else None
+                                                  for p, f in zip(CASE_PARTS, ("lqr", "sweep_points", "run"))))
+
     def need(self, part: str):
         """The part ``part`` of :data:`CASE_PARTS` (``"stability"``: the sweep points), which
         must have been built.

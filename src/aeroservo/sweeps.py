@@ -2,8 +2,6 @@
 from __future__ import annotations
 
 import dataclasses
-import pickle
-from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
@@ -13,7 +11,8 @@ from .ridges import ridge_speed
 from .control import closed_loop_boundaries, cost_grid
 from .stability import SWEEP_POINTS, stability_boundaries
 
-__all__ = ["weighting_study", "key_results", "sweep_table"]
+__all__ = ["weighting_study", "KEY_RESULT_PARTS", "KeyResultSettings", "key_result_rows", "key_results",
+           "sweep_key_results", "sweep_table"]
 
 
 def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.0, U_max: float = 15.0,
@@ -83,76 +82,136 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     return pd.DataFrame(rows, columns=["weighting", "metric", "value", "paper", "agrees"])
 
 
-def key_results(airfoil, aircraft, *, X0, Q=None, R: float = 1.0, weighting: str | float = "omega_h",
-                x0_rates: str = "weighting",
-                airfoil_run=None, aircraft_run=None, a_e=None, U_des: float = 6.0,
-                U_max: float = 15.0, tail_ratio: float = 1.0, sweep_points: int = SWEEP_POINTS,
-                reuse: dict | None = None) -> pd.DataFrame:
-    """The results an assumption might move, for one set of models and settings.
+#: The parts of the key results: each reads one model's case with the listed parts only
+#: (:data:`aeroservo.cases.CASE_PARTS`), so variants whose restricted cases are equal share it
+#: (:func:`sweep_key_results`).
+KEY_RESULT_PARTS = {
+    "airfoil open loop": ("airfoil", ("stability",)),
+    "aircraft open loop": ("aircraft", ("stability",)),
+    "airfoil cost peak": ("airfoil", ("lqr",)),
+    "aircraft cost ridge": ("aircraft", ("lqr",)),
+    "airfoil envelope": ("airfoil", ("lqr", "stability")),
+    "airfoil tailoring": ("airfoil", ("tailoring",)),
+    "aircraft tailoring": ("aircraft", ("tailoring",)),
+}
 
-    Parameters
+
+@dataclasses.dataclass(frozen=True)
+class KeyResultSettings:
+    """What the key results read besides the models' cases (config ``weighting_study``).
+
+    Attributes
     ----------
-    airfoil, aircraft : Airfoil, Aircraft
-        The paper's models under the assumptions being tested (the aircraft without tail).
-    X0, Q, R, weighting, x0_rates
-        LQR settings (see :func:`aeroservo.control.lqr_design`), shared by both models: each
-        takes the entries of ``X0`` and ``Q`` that name its own states
-        (:func:`aeroservo.cases.entries_for`).
-    airfoil_run, aircraft_run : (design0, settings) or None
-        Tailoring runs (:func:`aeroservo.tailoring.tailor`); skipped when None.
-    a_e : 1-D array_like, optional
-        Shear-centre positions for the closed-loop envelope [-]; default 41 points from -0.6
-        to 0.2.
+    a_e : tuple of float
+        Shear-centre positions of the closed-loop envelope [-].
     U_des, U_max : float
         Design speed of the envelope and the top of the speed range [-].
     tail_ratio : float
-        Tail size ``b_t/b`` [-] for the aircraft-with-tail flutter speed (moves with the tail assumptions).
-    sweep_points : int
-        Points of the unstable-count sweep that cross-checks every set of crossings (config
-        ``stability.sweep_points``; the tailoring runs take theirs from their settings).
-    reuse : dict, optional
-        The rows of earlier calls' parts, by their exact inputs (filled here). One dict passed to
-        the calls of an assumptions sweep computes once each part an assumption leaves unchanged
-        (a tailoring-only assumption: everything but the tailoring runs; an aircraft-only one:
-        the airfoil's rows); the rows are those a fresh call computes.
+        Tail size ``b_t/b`` [-] of the aircraft-with-tail flutter speed.
+    """
+
+    a_e: tuple = tuple(np.linspace(-0.6, 0.2, 41).tolist())
+    U_des: float = 6.0
+    U_max: float = 15.0
+    tail_ratio: float = 1.0
+
+
+def key_result_rows(part: str, case, settings: KeyResultSettings = KeyResultSettings()) -> list:
+    """The rows ``(metric, value)`` of one part of the key results (:data:`KEY_RESULT_PARTS`).
+
+    Parameters
+    ----------
+    part : str
+        A key of :data:`KEY_RESULT_PARTS`.
+    case : ModelCase
+        The case of the part's model, with (at least) the part's case parts.
+    settings : KeyResultSettings
+
+    Returns
+    -------
+    list of (str, float)
+        inf where the instability does not occur below ``U_max``, nan where a result does not
+        exist (e.g. no cost ridge in the searched band).
+    """
+    s = settings
+    if part.endswith("open loop"):
+        rows = _airfoil_open_loop_rows if case.kind == "airfoil" else _aircraft_open_loop_rows
+        extra = () if case.kind == "airfoil" else (s.tail_ratio,)
+        return rows(case.model, s.U_max, *extra, case.need("stability"))
+    if part.endswith("tailoring"):
+        run = case.need("tailoring")
+        return _tailoring_rows(case.kind, case.at(tail_ratio=run.tail_ratio), run.design0, run.settings)
+    law = case.need("lqr").kwargs()
+    if part == "airfoil cost peak":
+        return _airfoil_cost_peak_rows(case.model, law)
+    if part == "aircraft cost ridge":
+        return _aircraft_cost_ridge_rows(case.model, law)
+    if part == "airfoil envelope":
+        return _airfoil_envelope_rows(case.model, law, np.asarray(s.a_e, dtype=float), s.U_des, s.U_max,
+                                      case.need("stability"))
+    raise ValueError(f"invalid key-result part {part!r}: must be one of {list(KEY_RESULT_PARTS)}")
+
+
+def _frame(rows) -> pd.DataFrame:
+    return pd.DataFrame(rows, columns=["metric", "value"]).astype({"value": float})
+
+
+def key_results(airfoil, aircraft, settings: KeyResultSettings = KeyResultSettings(), *,
+                parts=tuple(KEY_RESULT_PARTS)) -> pd.DataFrame:
+    """The results an assumption might move, for one pair of model cases.
+
+    Parameters
+    ----------
+    airfoil, aircraft : ModelCase
+        The paper's models' cases under the assumptions being tested, with every part
+        (:meth:`aeroservo.cases.ModelCase.from_config`).
+    settings : KeyResultSettings
+    parts : sequence of str
+        Which of :data:`KEY_RESULT_PARTS` to compute (default all; e.g. leave out the
+        tailoring runs).
 
     Returns
     -------
     DataFrame
-        ``metric``, ``value`` (float; inf where the instability does not occur below ``U_max``,
-        nan where a result does not exist, e.g. no cost ridge in the searched band).
+        ``metric``, ``value`` (float; :func:`key_result_rows`).
     """
-    def law(model):
-        weights = entries_for(model, Q) or None if isinstance(Q, Mapping) else Q  # an array: as it is
-        return dict(Q=weights, R=R, X0=entries_for(model, X0), weighting=weighting, x0_rates=x0_rates)
-
-    a_e = np.linspace(-0.6, 0.2, 41) if a_e is None else np.asarray(a_e, dtype=float)
-    airfoil_law = law(airfoil)
-    parts = [(_airfoil_open_loop_rows, airfoil, U_max, sweep_points),
-             (_aircraft_open_loop_rows, aircraft, U_max, tail_ratio, sweep_points),
-             (_airfoil_cost_peak_rows, airfoil, airfoil_law),
-             (_aircraft_cost_ridge_rows, aircraft, law(aircraft)),
-             (_airfoil_envelope_rows, airfoil, airfoil_law, a_e, U_des, U_max, sweep_points)]
-    parts += [(_tailoring_rows, label, model, *run)
-              for label, model, run in (("airfoil", airfoil, airfoil_run), ("aircraft", aircraft, aircraft_run))
-              if run is not None]
-    reuse = {} if reuse is None else reuse
-    rows = [row for part, *inputs in parts for row in _reused(reuse, part, inputs)]
-    return pd.DataFrame(rows, columns=["metric", "value"]).astype({"value": float})
+    cases = {"airfoil": airfoil, "aircraft": aircraft}
+    return _frame([row for part in parts for row in key_result_rows(part, cases[KEY_RESULT_PARTS[part][0]], settings)])
 
 
-def _reused(reuse: dict, part, inputs) -> list:
-    """``part(*inputs)``, computed unless ``reuse`` holds it for these exact inputs.
+def sweep_key_results(variants, settings: KeyResultSettings = KeyResultSettings(), *, parts=tuple(KEY_RESULT_PARTS)):
+    """:func:`key_results` of each of ``variants``, each part computed once per distinct input.
 
-    The key is the part's name and the pickled inputs, models as their field values
-    (``dataclasses.astuple``: a model's cached matrices are not part of it), so equal keys mean
-    bit-equal inputs.
+    A part reads its model's case restricted to the part's case parts
+    (:meth:`aeroservo.cases.ModelCase.only`), so a variant whose restricted case equals an
+    earlier one's (an aircraft-only assumption, for the airfoil's parts) takes that variant's
+    rows: the rows a fresh call computes.
+
+    Parameters
+    ----------
+    variants : iterable of (ModelCase, ModelCase)
+        The airfoil's and the aircraft's case of each variant.
+    settings : KeyResultSettings
+    parts : sequence of str
+        As for :func:`key_results`.
+
+    Yields
+    ------
+    DataFrame
+        Each variant's key results, in order (as soon as each is done).
     """
-    fields = [(type(x).__qualname__, dataclasses.astuple(x)) if dataclasses.is_dataclass(x) else x for x in inputs]
-    key = (part.__name__, pickle.dumps(fields))
-    if key not in reuse:
-        reuse[key] = part(*inputs)
-    return list(reuse[key])
+    done = []  # (part, restricted case, rows): a few dozen, compared by value
+    for airfoil, aircraft in variants:
+        cases, rows = {"airfoil": airfoil, "aircraft": aircraft}, []
+        for part in parts:
+            kind, case_parts = KEY_RESULT_PARTS[part]
+            case = cases[kind].only(case_parts)
+            found = next((r for p, c, r in done if p == part and c == case), None)
+            if found is None:
+                found = key_result_rows(part, case, settings)
+                done.append((part, case, found))
+            rows += found
+        yield _frame(rows)
 
 
 def _airfoil_open_loop_rows(airfoil, U_max, sweep_points):

@@ -210,13 +210,27 @@ def variant_files(wildcards=None):
     return [f"results/assumptions/{name}/{i}.csv" for name, i in ASSUMPTION_VARIANTS]
 
 
+# What the assumption variants' key results read (aeroservo.sweeps.key_results: both models' cases
+# and the weighting study's envelope settings).
+VARIANT_SECTIONS = (
+    "airfoil",
+    "aircraft",
+    "assumptions",
+    "control",
+    "stability",
+    "tailoring",
+    "weighting_study",
+)
+
+
 def variant_params():
     """What every variant job reads (the same for each, so that dealing the variants out to more or
-    fewer jobs reruns none): the configuration, without the cost model (which changes no result: a
-    new measurement reruns no variant), and ``{output file: (assumption, value)}`` of every variant
-    (the baseline's: ``("baseline", None)``)."""
+    fewer jobs reruns none): the sections of the configuration the key results read
+    (VARIANT_SECTIONS: not the grids of the paper's tables, nor the cost model, which change no
+    variant's result), and ``{output file: (assumption, value)}`` of every variant (the
+    baseline's: ``("baseline", None)``)."""
     return {
-        "config": {k: v for k, v in config.items() if k != "cost_model"},
+        "config": {k: config[k] for k in VARIANT_SECTIONS},
         "variants": {
             path: {"assumption": name, "value": value}
             for path, ((name, _), (value, _)) in zip(
