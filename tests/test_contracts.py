@@ -105,3 +105,34 @@ def test_a_claim_on_an_undeclared_table_is_refused():
     record = claims.CLAIMS["fig02_bff_suppressed"]
     with pytest.raises(ValueError, match="fig02_crossing'"):
         dataclasses.replace(record, id="test_typo", sources=("fig02_crossing",))
+
+
+# --- the catalogue of tables (aeroservo.catalogue) -----------------------------------------------
+
+from aeroservo import catalogue  # noqa: E402
+
+
+def test_every_table_record_is_consistent():
+    for table in catalogue.TABLES:
+        assert table.figure is None or table.id.startswith(table.figure + "_"), table.id
+        assert (table.builder is None) == (table.fidelity is None), table.id
+        assert table.builder is None or table.builder in evaluation.BUILDERS, table.id
+        # a table is made after the ones it reads (claim_tables builds in catalogue order)
+        assert all(catalogue.TABLE_IDS.index(r) < catalogue.TABLE_IDS.index(table.id) for r in table.reads), table.id
+
+
+def test_a_study_writes_its_figures_tables_what_they_read_and_their_jobs_siblings():
+    assert catalogue.study_tables({"fig08"}) == ("fig07_airfoil_history", "fig08_poles_zeros", "fig09_root_locus")
+    assert catalogue.study_tables({"fig03"}) == ("fig03_cost", "fig03_open_loop_boundaries")  # not fig05's grid
+    assert catalogue.study_tables({"fig01"}, every=True) == catalogue.TABLE_IDS
+    assert set(catalogue.study_tables({"fig06"})) == {t.id for t in catalogue.TABLES if t.figure == "fig06"}
+
+
+def test_the_builders_make_the_catalogues_tables_at_each_fidelity():
+    case = Case.from_config(CONFIG)
+    screen, full = evaluation.tables_at(case, "screen"), evaluation.tables_at(case, "full")
+    assert set(full) - set(screen) == set(catalogue.FINAL_DESIGN_TABLES)
+    assert set(catalogue.HISTORY_TABLES.values()) <= set(screen)
+    assert {check_table_id(name) for name in full} == set(full)
+    with pytest.raises(ValueError, match="fidelity = 'medium'"):
+        catalogue.builder_groups("medium")

@@ -1,10 +1,10 @@
 """The pipeline in one process: every table the paper's claims read, from one configuration.
 
 :func:`claim_tables` builds, from a whole configuration's case (:class:`aeroservo.cases.Case`),
-the tables the rules would write under ``results/data/``, by table id
-(:data:`aeroservo.contracts.TABLE_IDS`; with the builders of :mod:`aeroservo.products` and the
-tailoring histories of :func:`tailoring_history`), so that a candidate reconstruction can be scored in memory
-(:func:`aeroservo.claims.score_claims`, :mod:`aeroservo.search`).
+the tables the rules would write under ``results/data/``, by table id: those of the catalogue
+(:mod:`aeroservo.catalogue`) with a builder, each made by its builder (:data:`BUILDERS`, calling
+:mod:`aeroservo.products` and :func:`tailoring_history`), so that a candidate reconstruction can
+be scored in memory (:func:`aeroservo.claims.score_claims`, :mod:`aeroservo.search`).
 
 Fidelities (:data:`FIDELITIES`):
 
@@ -23,18 +23,12 @@ from __future__ import annotations
 import pandas as pd
 
 from .cases import Case, ModelCase
-from .contracts import CLOSED_LOOP_TABLES, closed_loop_table_id
-from .products import (COST_GRID_FIGURES, closed_loop_tables, cost_grid_table, open_loop_summary, open_loop_tables,
-                       pole_zero_table)
+from .catalogue import FIDELITIES, FINAL_DESIGN_TABLES, HISTORY_TABLES, builder_groups, udes_label
+from .products import closed_loop_tables, cost_grid_table, open_loop_summary, open_loop_tables, pole_zero_table
 from .tailoring import tailor
 
-__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "tailoring_history", "tables_at", "claim_tables"]
-
-FIDELITIES = ("screen", "full")
-#: Tailoring histories by run (``tailoring.<run>`` in the config).
-HISTORY_TABLES = {"airfoil": "fig07_airfoil_history", "aircraft": "fig10_aircraft_history"}
-#: Tables made from the final design of a tailoring run (not made at the screen fidelity).
-FINAL_DESIGN_TABLES = ("fig08_poles_zeros", "fig12_poles_zeros")
+__all__ = ["FIDELITIES", "HISTORY_TABLES", "FINAL_DESIGN_TABLES", "BUILDERS", "tailoring_history", "tables_at",
+           "claim_tables"]
 
 
 def tailoring_history(case: ModelCase, *, max_cycles: int | None = None) -> pd.DataFrame:
@@ -59,13 +53,45 @@ def tailoring_history(case: ModelCase, *, max_cycles: int | None = None) -> pd.D
     return history
 
 
-def _check_fidelity(fidelity: str) -> None:
-    if fidelity not in FIDELITIES:
-        raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
+def _open_loop(case, table, made, fidelity, U_des):
+    return open_loop_tables(case.model(table.model), case.grids[table.grid])
 
 
-def _closed_loop_ids(case: Case) -> list[str]:
-    return [closed_loop_table_id(U, t) for U in case.grids["closed_loop"].U_des for t in CLOSED_LOOP_TABLES]
+def _cost_grid(case, table, made, fidelity, U_des):
+    model, grid = case.model(table.model), case.grids[table.grid]
+    return cost_grid_table(model, grid), open_loop_summary(model, grid)
+
+
+def _closed_loop(case, table, made, fidelity, U_des):
+    return closed_loop_tables(case.model(table.model), case.grids[table.grid], U_des)
+
+
+def _pole_zero(case, table, made, fidelity, U_des, final_structure=False):
+    history = made[table.reads[0]] if table.reads else None
+    return (pole_zero_table(case.model(table.model), case.grids[table.grid], history,
+                            final_structure=final_structure),)
+
+
+def _final_pole_zero(case, table, made, fidelity, U_des):
+    return _pole_zero(case, table, made, fidelity, U_des, final_structure=True)
+
+
+def _history(case, table, made, fidelity, U_des):
+    return (tailoring_history(case.model(table.model), max_cycles=0 if fidelity == "screen" else None),)
+
+
+#: The in-process builders of the catalogue's tables (:attr:`aeroservo.catalogue.Table.builder`):
+#: ``builder(case, table, made, fidelity, U_des)`` gives the tables of one call, in the order of
+#: :func:`aeroservo.catalogue.builder_groups` (``made``: the tables made so far, by id).
+BUILDERS = {"open_loop": _open_loop, "cost_grid": _cost_grid, "closed_loop": _closed_loop, "pole_zero": _pole_zero,
+            "final_pole_zero": _final_pole_zero, "history": _history}
+
+
+def _ids(case: Case, table, ids) -> list[tuple[float | None, tuple[str, ...]]]:
+    """(U_des, the ids made for it) of one builder call: each closed-loop design speed's, or one."""
+    if not table.per_design_speed:
+        return [(None, ids)]
+    return [(U, tuple(i.format(udes=udes_label(U)) for i in ids)) for U in case.grids[table.grid].U_des]
 
 
 def tables_at(case: Case, fidelity: str = "full") -> tuple[str, ...]:
@@ -82,14 +108,8 @@ def tables_at(case: Case, fidelity: str = "full") -> tuple[str, ...]:
     tuple of str
         Sorted table ids.
     """
-    _check_fidelity(fidelity)
-    names = ["fig02_crossings", "fig02_boundaries", "fig06_open_loop_crossings",
-             "fig06_open_loop_boundaries", "fig04_poles_zeros", *_closed_loop_ids(case),
-             *HISTORY_TABLES.values()]
-    names += [f"{fig}_{t}" for fig in COST_GRID_FIGURES for t in ("cost", "open_loop_boundaries")]
-    if fidelity == "full":
-        names += list(FINAL_DESIGN_TABLES)
-    return tuple(sorted(names))
+    return tuple(sorted(i for table, ids in builder_groups(fidelity) for _, made in _ids(case, table, ids)
+                        for i in made))
 
 
 def claim_tables(case: Case, fidelity: str = "full") -> dict[str, pd.DataFrame]:
@@ -109,26 +129,9 @@ def claim_tables(case: Case, fidelity: str = "full") -> dict[str, pd.DataFrame]:
         Keyed by table id, exactly as :mod:`aeroservo.claims` reads them; the keys are
         :func:`tables_at`.
     """
-    _check_fidelity(fidelity)
-    grids, out = case.grids, {}
-    out["fig02_crossings"], out["fig02_boundaries"] = open_loop_tables(case.aircraft, grids["open_loop.aircraft"])
-    out["fig06_open_loop_crossings"], out["fig06_open_loop_boundaries"] = open_loop_tables(
-        case.airfoil, grids["open_loop.airfoil"])
-    for fig, model in COST_GRID_FIGURES.items():
-        grid = grids[f"cost_grid.{model}"]
-        out[f"{fig}_cost"] = cost_grid_table(case.model(model), grid)
-        out[f"{fig}_open_loop_boundaries"] = open_loop_summary(case.model(model), grid)
-    for U_des in grids["closed_loop"].U_des:
-        crossings, boundaries = closed_loop_tables(case.airfoil, grids["closed_loop"], U_des)
-        out[closed_loop_table_id(U_des, "crossings")] = crossings
-        out[closed_loop_table_id(U_des, "boundaries")] = boundaries
-    out["fig04_poles_zeros"] = pole_zero_table(case.aircraft, grids["pole_zero.aircraft"])
-    cycles = 0 if fidelity == "screen" else None
-    for run, name in HISTORY_TABLES.items():
-        out[name] = tailoring_history(case.model(run), max_cycles=cycles)
-    if fidelity == "full":
-        out["fig08_poles_zeros"] = pole_zero_table(case.airfoil, grids["pole_zero.airfoil"],
-                                                   out[HISTORY_TABLES["airfoil"]])
-        out["fig12_poles_zeros"] = pole_zero_table(case.aircraft, grids["tailoring.pole_zero_aircraft"],
-                                                   out[HISTORY_TABLES["aircraft"]], final_structure=True)
+    out = {}
+    for table, ids in builder_groups(fidelity):
+        for U_des, made in _ids(case, table, ids):
+            frames = BUILDERS[table.builder](case, table, out, fidelity, U_des)
+            out.update(zip(made, frames, strict=True))
     return out

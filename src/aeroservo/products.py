@@ -20,12 +20,8 @@ from .cases import Grid, ModelCase, final_design
 from .control import closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law, pole_zero_migration
 from .stability import boundaries_table
 
-__all__ = ["COST_GRID_FIGURES", "open_loop_tables", "cost_grid_table", "open_loop_summary",
+__all__ = ["open_loop_tables", "cost_grid_table", "open_loop_summary",
            "closed_loop_tables", "pole_zero_table", "root_locus_table"]
-
-#: Which model each cost grid is of (``cost_grid.<model>``), by figure.
-COST_GRID_FIGURES = {"fig03": "aircraft", "fig05": "airfoil"}
-
 
 def open_loop_tables(case: ModelCase, grid: Grid):
     """Open-loop crossings and boundaries over ``grid.a_e`` (Figs. 2 and 6).

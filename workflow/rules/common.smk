@@ -28,7 +28,7 @@ from aeroservo.cases import Case, case_config  # noqa: E402
 from aeroservo.search import (
     deep_merge,
 )  # noqa: E402 - one definition, shared with the search
-from aeroservo.products import COST_GRID_FIGURES  # noqa: E402
+from aeroservo.catalogue import COST_GRID_FIGURES  # noqa: E402
 from aeroservo.claims import claim_context  # noqa: E402
 from aeroservo.contracts import udes_label  # noqa: E402
 from aeroservo.costs import build_cpu_estimate  # noqa: E402

@@ -3,33 +3,18 @@
 FIGURES = [f"fig{n:02d}" for n in range(1, 14)]
 CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 
-# Every table the DAG writes (a file under <root>/data/, adapter.data_path), named after the
-# figure that plots it; the paper's tree also holds the weighting study and the assumption sweep.
-# A study writes those of its figures (study_data). A new table goes into
-# aeroservo.contracts.DATA_TABLES, and is then accepted deliberately (README, "Verify a rebuild").
-# The claims registry checks its sources against the same list.
-from aeroservo.contracts import TABLE_IDS  # noqa: E402
-
-# Figures drawn from another figure's data file: Fig. 8's poles and zeros follow the airfoil's
-# tailoring history (Fig. 7's table).
-DATA_READ_FROM = {"fig08": ["fig07"]}
-# Figures whose tables one job writes together (the airfoil's tailoring job: Fig. 7's history and
-# Fig. 9's root loci); every table a job writes is a target, so that a deleted one is rebuilt.
-WRITTEN_TOGETHER = [{"fig07", "fig09"}]
+# Every table the DAG writes (a file under <root>/data/, adapter.data_path) is a record of
+# aeroservo.catalogue: the paper's tree writes all of them, a study those of its figures, the tables
+# they are computed from and the others their jobs write (study_tables). A new table is a record
+# there, and is then accepted deliberately (README, "Verify a rebuild"). The claims registry checks
+# its sources against the same list.
+from aeroservo.catalogue import study_tables  # noqa: E402
 
 
 def study_data(root):
-    """Every data file a study's jobs write (the paper's tree: all of TABLE_IDS)."""
+    """Every data file a study's jobs write (the paper's tree: every table of the catalogue)."""
     figures = {Path(path).stem.split("_")[0] for path in study_figures(root)}
-    figures |= {other for fig in figures for other in DATA_READ_FROM.get(fig, [])}
-    figures |= {
-        other for group in WRITTEN_TOGETHER if group & figures for other in group
-    }
-    tables = [
-        table
-        for table in TABLE_IDS
-        if table.split("_")[0] in figures or root == PAPER_ROOT
-    ]
+    tables = study_tables(figures, every=root == PAPER_ROOT)
     return [
         data_path(root, table.format(udes=udes))
         for table in tables
