@@ -17,7 +17,7 @@ from aeroservo.cases import (airfoil_from_config, aircraft_from_config, check_as
 from aeroservo.control import cost_grid, lqr_design
 from aeroservo.models import Aircraft
 from aeroservo.tailoring import validate_settings
-from aeroservo.contracts import udes_label
+from aeroservo.catalogue import udes_label
 from aeroservo.workflow.config_checks import ConfigError, config_errors, grid_override_errors, load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]

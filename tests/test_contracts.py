@@ -7,9 +7,9 @@ import yaml
 
 from aeroservo import claims, evaluation
 from aeroservo.cases import Case
-from aeroservo.contracts import (CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id,
-                                 find_speed_column, format_crossings, parse_crossings, speed_column, speed_columns,
-                                 udes_label, unstable_step)
+from aeroservo.catalogue import CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id, udes_label
+from aeroservo.contracts import (find_speed_column, format_crossings, parse_crossings, speed_column, speed_columns,
+                                 unstable_step)
 from aeroservo.stability import Crossing
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())

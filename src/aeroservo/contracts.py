@@ -12,11 +12,7 @@ format is spelled once:
   8.1000"`` (:func:`format_crossings`, :func:`parse_crossings`);
 - what a crossing's ``kind`` and ``direction`` mean for the count of unstable eigenvalues
   (:func:`unstable_step`), read by :mod:`aeroservo.stability` and the claims;
-- the ids of the data tables the workflow writes and the claims read (:data:`TABLE_IDS`,
-  :func:`closed_loop_table_id`, the design-speed label :func:`udes_label`, :func:`check_table_id`),
-  which are defined with the tables' records in :mod:`aeroservo.catalogue` and importable from
-  here too. Which file holds a table is the workflow's business
-  (``aeroservo.workflow.adapter.data_path``), not this package's.
+The ids of the data tables are defined with the tables' records, in :mod:`aeroservo.catalogue`.
 """
 from __future__ import annotations
 
@@ -24,12 +20,8 @@ import math
 import re
 from collections.abc import Iterable, Mapping
 
-# the tables' ids are defined with their records; public names of this module as well
-from .catalogue import CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id, udes_label
-
-__all__ = ["SPEED_QUANTITIES", "CLOSED_LOOP_TABLES", "speed_column", "speed_columns",
-           "find_speed_column", "format_crossings", "parse_crossings", "unstable_step", "udes_label",
-           "closed_loop_table_id", "TABLE_IDS", "check_table_id"]
+__all__ = ["SPEED_QUANTITIES", "speed_column", "speed_columns", "find_speed_column", "format_crossings",
+           "parse_crossings", "unstable_step"]
 
 #: Per-speed quantities of a tailoring history and the unit suffix of their column
 #: (``dF_s`` is per design parameter and carries ``/d<parameter>`` instead).

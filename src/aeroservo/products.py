@@ -9,7 +9,7 @@ one definition of each table, whether it is written to ``results/data/`` or scor
 built in :mod:`aeroservo.evaluation`, so that the tables here do not depend on the tailoring code.
 
 Pure: a case in, DataFrames out, no file I/O. Tables are named by their ids
-(:data:`aeroservo.contracts.TABLE_IDS`), which :mod:`aeroservo.claims` reads them by.
+(:data:`aeroservo.catalogue.TABLE_IDS`), which :mod:`aeroservo.claims` reads them by.
 """
 from __future__ import annotations
 

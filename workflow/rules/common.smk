@@ -30,7 +30,7 @@ from aeroservo.search import (
 )  # noqa: E402 - one definition, shared with the search
 from aeroservo.catalogue import COST_GRID_FIGURES  # noqa: E402
 from aeroservo.claims import claim_context  # noqa: E402
-from aeroservo.contracts import udes_label  # noqa: E402
+from aeroservo.catalogue import udes_label  # noqa: E402
 from aeroservo.costs import build_cpu_estimate  # noqa: E402
 from aeroservo.workflow.sources import DATA_FILES, sibling_imports  # noqa: E402
 from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)

@@ -6,7 +6,7 @@ the check uses is written once, in that record:
 - ``paper/claims.csv`` holds the paper's side only: ``id, figure, statement, paper_value``, the
   statement and the paper's value in the project's words (:data:`CLAIM_TABLE_COLUMNS`);
 - the record holds the check: the tables it reads (``sources``, ids of
-  :data:`aeroservo.contracts.TABLE_IDS`; the workflow writes each as a file under
+  :data:`aeroservo.catalogue.TABLE_IDS`; the workflow writes each as a file under
   ``results/data/``), the paper's value as a number, a location or a cycle (``paper``), where on
   the tables the project reads it (``where``), the band within which it counts as
   ``reproduced`` and the one for ``qualitatively`` (``reproduced``, ``qualitative``), the

@@ -10,7 +10,8 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from ..contracts import closed_loop_table_id, unstable_step
+from ..catalogue import closed_loop_table_id
+from ..contracts import unstable_step
 from ..lqr_status import is_usable_lqr_status
 from ..stability import stable_up_to_from
 from .records import ClaimCheck, Reading, discrepancy
@@ -154,7 +155,7 @@ def airfoil_closed(U_des: float) -> str:
     Returns
     -------
     str
-        A table id (:func:`aeroservo.contracts.closed_loop_table_id`).
+        A table id (:func:`aeroservo.catalogue.closed_loop_table_id`).
     """
     return closed_loop_table_id(U_des, "boundaries")
 

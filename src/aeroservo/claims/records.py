@@ -11,7 +11,7 @@ from typing import Any
 
 import pandas as pd
 
-from ..contracts import check_table_id
+from ..catalogue import check_table_id
 
 
 VERDICTS = ("reproduced", "qualitatively", "not", "pending")
@@ -142,7 +142,7 @@ class Claim:
     figure : str
         The paper's figure the statement is about (``"fig03"``).
     sources : tuple of str
-        Ids of the tables the check reads (each one of :data:`aeroservo.contracts.TABLE_IDS`).
+        Ids of the tables the check reads (each one of :data:`aeroservo.catalogue.TABLE_IDS`).
     extract : callable
         ``extract(claim, data, context) -> Reading``: the project's value from the tables;
         ``data`` maps each source id to its table, ``context`` is :func:`claim_context`.

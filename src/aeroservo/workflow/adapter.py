@@ -22,7 +22,7 @@ FLOAT_FORMAT = "%.15g"
 
 
 def data_path(root, table_id: str) -> str:
-    """The file of data table ``table_id`` (``aeroservo.contracts.TABLE_IDS``) in the output tree
+    """The file of data table ``table_id`` (``aeroservo.catalogue.TABLE_IDS``) in the output tree
     ``root`` (``results`` or ``results/studies/<name>``; ``"{root}"`` gives a rule pattern): the
     one place a table id becomes a file name, ``<root>/data/<id>.csv``."""
     return f"{root}/data/{table_id}.csv"

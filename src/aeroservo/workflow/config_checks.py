@@ -11,7 +11,7 @@ No science here; used by the Snakefile and workflow/rules/common.smk. What is ch
   has moved (keyword ``x-moved-to``: ``control.R`` is the assumption ``control_effort_scale``,
   and the message names it) and no more cost-grid chunks than shear-centre rows;
 - distinct design speeds (the schema makes ``closed_loop.U_des`` unique) never share a file: their
-  label (:func:`aeroservo.contracts.udes_label`) is the value exactly;
+  label (:func:`aeroservo.catalogue.udes_label`) is the value exactly;
 - the reconstruction search's grid overrides (:func:`grid_override_errors`), applied
   to the config as a candidate's are, must leave a configuration that passes the same checks.
 """
