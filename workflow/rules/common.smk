@@ -1,7 +1,9 @@
 # Helpers shared by every stage: src dependency tracking, the environment of jobs, the config
-# and study validation, and the models built from them (a bad value fails at start-up, naming its key).
+# and study validation (aeroservo.workflow.studies), and the models built from them (a bad value
+# fails at start-up, naming its key).
 import functools
 import os
+import re
 import sys
 from pathlib import Path
 from types import SimpleNamespace
@@ -24,7 +26,7 @@ from aeroservo.workflow import job as _job  # noqa: E402
 JOB = _job.JOB  # the shell command of every rule that runs an adapter script
 
 
-from aeroservo.cases import Case, case_config  # noqa: E402
+from aeroservo.cases import case_config  # noqa: E402
 from aeroservo.search import (
     deep_merge,
 )  # noqa: E402 - one definition, shared with the search
@@ -34,16 +36,13 @@ from aeroservo.catalogue import udes_label  # noqa: E402
 from aeroservo.costs import build_cpu_estimate  # noqa: E402
 from aeroservo.workflow.sources import DATA_FILES, sibling_imports  # noqa: E402
 from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)
-from aeroservo.workflow.config_checks import (
-    ConfigError,
-    check_config,
-    load_yaml,
-)  # noqa: E402
+from aeroservo.workflow.config_checks import ConfigError, load_yaml  # noqa: E402
+from aeroservo.workflow import studies as _studies  # noqa: E402
 
 CONFIG_SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 STUDY_SCHEMA = ROOT / "workflow" / "schemas" / "study.schema.yaml"
 STUDY_DIR = ROOT / "workflow" / "studies"
-PAPER_ROOT = "results"
+PAPER_ROOT = _studies.PAPER_ROOT
 
 # What each product of a study builds, by base model (figure names as in the paper).
 PRODUCT_FIGURES = {
@@ -63,117 +62,47 @@ PRODUCT_FIGURES = {
 }
 
 
-def check_models(cfg, where):
-    """The case a configuration defines (aeroservo.cases.Case.from_config, which checks it), so
-    a bad value fails at start-up naming its key."""
+def _checked(function, *args):
+    """``function(*args)`` (aeroservo.workflow.studies), its ConfigError a WorkflowError with the
+    same message: a bad config or study stops the run before any job, naming the file or key.
+    """
     try:
-        return Case.from_config(cfg)
-    except (ValueError, TypeError) as error:
-        raise WorkflowError(f"{where}: invalid model configuration: {error}") from None
+        return function(*args)
+    except ConfigError as error:
+        raise WorkflowError(str(error)) from None
+
+
+def check_models(cfg, where):
+    """The case a configuration defines (aeroservo.workflow.studies.checked_case)."""
+    return _checked(_studies.checked_case, cfg, where)
 
 
 def study_files():
-    """The study files, ``workflow/studies/*.yaml`` and ``*.yml`` (both are read; one name, one file)."""
-    paths = sorted([*STUDY_DIR.glob("*.yaml"), *STUDY_DIR.glob("*.yml")])
-    stems = [path.stem for path in paths]
-    for path in paths:
-        if stems.count(path.stem) > 1:
-            twins = [str(p.relative_to(ROOT)) for p in paths if p.stem == path.stem]
-            raise WorkflowError(
-                f"study {path.stem!r}: two files {twins} define it; keep one"
-            )
-    return paths
+    """The study files, ``workflow/studies/*.yaml`` and ``*.yml`` (one name, one file)."""
+    return _checked(_studies.study_files, STUDY_DIR, ROOT)
 
 
-def load_studies():
-    """The paper (built-in, under results/) and every study in workflow/studies/ (results/studies/<name>/)."""
-    import copy
-    import re
-
-    config_schema, study_schema = load_yaml(CONFIG_SCHEMA), load_yaml(STUDY_SCHEMA)
-    try:
-        check_config(config, config_schema, "config")
-    except ConfigError as error:
-        raise WorkflowError(str(error)) from None
-    case = check_models(config, "config")
-    # a study's target rule is named after it, so it must not take a pipeline rule's name
-    rule_names = {"all"} | {
+def rule_names():
+    """The pipeline's rules and ``all``: a study's target rule is named after it, so it must not
+    take one of these names (aeroservo.workflow.studies.load_studies)."""
+    return {"all"} | {
         m.group(1)
         for smk in (ROOT / "workflow" / "rules").glob("*.smk")
         for m in re.finditer(r"^rule\s+(\w+)\s*:", smk.read_text(), re.M)
     }
-    studies = {
-        PAPER_ROOT: {
-            "name": "paper",
-            "config": config,
-            "case": case,
-            "base": ["airfoil", "aircraft"],
-            "products": sorted(PRODUCT_FIGURES["aircraft"]),
-        }
-    }
-    for path in study_files():
-        name = path.stem
-        where = f"study {name!r} ({path.relative_to(ROOT)})"
-        if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
-            raise WorkflowError(
-                f"{where}: the file name must be lower case letters, digits and _ (it names the target)"
-            )
-        # the rules made in loops are named figures_<study> (the paper's: figures_paper) and
-        # assumption_variants_<k>of<n>, so those names are taken too
-        if (
-            name in rule_names
-            or name == "paper"
-            or name.startswith(("figures_", "assumption_variants_"))
-        ):
-            raise WorkflowError(
-                f"{where}: {name!r} is already a rule of the pipeline, or the name of its "
-                "figure job (figures_<study>) would be (its target would clash); rename the file"
-            )
-        try:
-            study = load_yaml(
-                path,
-                "a study: keys description, base, products, overrides",
-                path.relative_to(ROOT),
-            )
-            check_config(study, study_schema, where)
-            if "reconstruction_search" in (study.get("overrides") or {}):
-                raise ConfigError(
-                    f"{where}: overrides.reconstruction_search: a study cannot change the "
-                    "reconstruction search, which runs on workflow/config/config.yaml alone (target "
-                    "reconstruction_search), so the study's value would be ignored; remove it"
-                )
-            if "cost_model" in (study.get("overrides") or {}):
-                raise ConfigError(
-                    f"{where}: overrides.cost_model: a study cannot change the cost model, which "
-                    "the start-up estimate of the whole build reads from workflow/config/config.yaml "
-                    "alone, so the study's value would be ignored; remove it"
-                )
-            merged = deep_merge(copy.deepcopy(config), study.get("overrides", {}))
-            check_config(merged, config_schema, f"{where}, merged onto the config")
-        except ConfigError as error:
-            raise WorkflowError(str(error)) from None
-        case = check_models(merged, where)
-        base = [study["base"]]
-        unknown = sorted(set(study["products"]) - set(PRODUCT_FIGURES[study["base"]]))
-        if unknown:
-            raise WorkflowError(
-                f"{where}: products {unknown} do not exist for base {study['base']!r}; "
-                f"valid: {sorted(PRODUCT_FIGURES[study['base']])}"
-            )
-        studies[f"results/studies/{name}"] = {
-            "name": name,
-            "config": merged,
-            "case": case,
-            "base": base,
-            "products": study["products"],
-            "description": study["description"],
-            "file": str(path.relative_to(ROOT)),
-            "overrides": study.get("overrides") or {},
-        }
-    return studies
 
 
-STUDIES = load_studies()
+# The paper's case and every study's, checked: {root: study} (aeroservo.workflow.studies).
+STUDIES = _checked(
+    _studies.load_studies,
+    config,
+    load_yaml(CONFIG_SCHEMA),
+    load_yaml(STUDY_SCHEMA),
+    STUDY_DIR,
+    rule_names(),
+    PRODUCT_FIGURES,
+    ROOT,
+)
 # The run's configuration as every job gets it (aeroservo.workflow.job): validated above.
 JOB_CONFIG = _job.to_json(config, "the configuration")
 
@@ -185,65 +114,22 @@ def job_params(rule, **params):
     return _job.job_params(rule, JOB_CONFIG, **params)
 
 
-def load_assumption_variants():
-    """Every alternative of every assumption as a full configuration: the assumptions sweep.
-
-    Keys are ``(assumption, index)`` with index 0 the baseline (``("baseline", 0)``).
-    """
-    import copy
-
-    variants = {("baseline", 0): (None, config)}
-    for name, entry in config["assumptions"].items():
-        for i, value in enumerate(entry["alternatives"], start=1):
-            variant = deep_merge(
-                copy.deepcopy(config), {"assumptions": {name: {"value": value}}}
-            )
-            check_models(variant, f"assumption sweep {name} = {value!r}")
-            variants[(name, i)] = (value, variant)
-    return variants
-
-
-ASSUMPTION_VARIANTS = load_assumption_variants()
+# Every alternative of every assumption, checked: the sweep (aeroservo.workflow.studies).
+ASSUMPTION_VARIANTS = _checked(_studies.assumption_variants, config)
 
 
 def variant_files(wildcards=None):
-    return [f"results/assumptions/{name}/{i}.csv" for name, i in ASSUMPTION_VARIANTS]
-
-
-# What the assumption variants' key results read (aeroservo.sweeps.key_results: both models' cases
-# and the weighting study's envelope settings).
-VARIANT_SECTIONS = (
-    "airfoil",
-    "aircraft",
-    "assumptions",
-    "control",
-    "stability",
-    "tailoring",
-    "weighting_study",
-)
+    return _studies.variant_files(ASSUMPTION_VARIANTS)
 
 
 def variant_params():
-    """What every variant job reads (the same for each, so that dealing the variants out to more or
-    fewer jobs reruns none): the sections of the configuration the key results read
-    (VARIANT_SECTIONS: not the grids of the paper's tables, nor the cost model, which change no
-    variant's result), and ``{output file: (assumption, value)}`` of every variant (the
-    baseline's: ``("baseline", None)``)."""
-    return {
-        "config": {k: config[k] for k in VARIANT_SECTIONS},
-        "variants": {
-            path: {"assumption": name, "value": value}
-            for path, ((name, _), (value, _)) in zip(
-                variant_files(), ASSUMPTION_VARIANTS.items()
-            )
-        },
-    }
+    """What every variant job reads (aeroservo.workflow.studies.variant_params)."""
+    return _studies.variant_params(config, ASSUMPTION_VARIANTS)
 
 
 def variant_share(part, jobs):
-    """The output files of assumption-variant job ``part`` (1-based) of ``jobs``: the variants
-    dealt out in turn (assumptions.smk)."""
-    return variant_files()[part - 1 :: jobs]
+    """The output files of assumption-variant job ``part`` (1-based) of ``jobs`` (assumptions.smk)."""
+    return _studies.variant_share(ASSUMPTION_VARIANTS, part, jobs)
 
 
 def variant_jobs():

@@ -58,6 +58,8 @@ rule rulegraph:
     """The pipeline's rule graph, drawn for the report (no Graphviz needed)."""
     input:
         script_inputs("rulegraph"),
+        # the rules' code: the rule files, and the module that reads the studies (which add rules)
+        workflow_modules("studies"),
         "Snakefile",
         sorted(
             str(p.relative_to(ROOT))
