@@ -120,6 +120,8 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
         "claims/records.py": {"claims", "report", "answer_airfoil", "answer_aircraft", "answer_figures",
                               "verify_data"},
         "rulegraph.py": {"rulegraph", "report"},
+        # the start-up loading of the studies, which add rules, is the rule graph's code too
+        "workflow/studies.py": {"rulegraph", "report"},
         # the oracle's table beside Fig. 6's open-loop curves, written by the job of Fig. 6's tables
         # (which the claims read)
         "flutter.py": {*boundaries, *study_figures, "claims", "verify_data", "report"},
