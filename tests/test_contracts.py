@@ -1,4 +1,5 @@
-"""Tests for the data contracts (aeroservo.contracts): each builder read back by its parser."""
+"""Tests for the data contracts (aeroservo.contracts): each builder read back by its parser (a tailoring
+history's columns: tests/test_tailoring_history.py)."""
 import dataclasses
 from pathlib import Path
 
@@ -7,60 +8,10 @@ import yaml
 
 from aeroservo import claims, evaluation
 from aeroservo.cases import Case
-from aeroservo.contracts import (CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id,
-                                 find_speed_column, format_crossings, parse_crossings, speed_column, speed_columns,
-                                 udes_label, unstable_step)
-from aeroservo.stability import Crossing
+from aeroservo.contracts import (CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id, udes_label,
+                                 unstable_step)
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
-
-HISTORY_COLUMNS = ["cycle", "a_e", "F_s(U=4) [-]", "F_s(U=10) [-]", "F_s(U=4.5) [-]", "sigma_max(U=4) [1/s]",
-                   "state(U=4)", "dF_s(U=4)/da_e", "dF_s(U=4)/dU_des", "dF_s(U=10)/da_e", "objective_U [-]"]
-
-
-def test_speed_column_names():
-    assert speed_column("F_s", 7.0) == "F_s(U=7) [-]"
-    assert speed_column("sigma_max", 6.5) == "sigma_max(U=6.5) [1/s]"
-    assert speed_column("state", 5) == "state(U=5)"
-    assert speed_column("dF_s", 7.0, "Q_theta") == "dF_s(U=7)/dQ_theta"
-
-
-@pytest.mark.parametrize("quantity, parameter", [("F_S", None), ("dF_s", None), ("F_s", "a_e")])
-def test_speed_column_rejects_bad_input(quantity, parameter):
-    with pytest.raises(ValueError, match="quantity|parameter"):
-        speed_column(quantity, 7.0, parameter)
-
-
-def test_speed_columns_sorted_by_speed_and_selective():
-    assert speed_columns(HISTORY_COLUMNS, "F_s") == {4.0: "F_s(U=4) [-]", 4.5: "F_s(U=4.5) [-]",
-                                                     10.0: "F_s(U=10) [-]"}
-    assert speed_columns(HISTORY_COLUMNS, "dF_s", "a_e") == {4.0: "dF_s(U=4)/da_e", 10.0: "dF_s(U=10)/da_e"}
-    assert speed_columns(HISTORY_COLUMNS, "sigma_max") == {4.0: "sigma_max(U=4) [1/s]"}
-
-
-@pytest.mark.parametrize("U", [4.0, 4.5, 10.0, 6.25])
-def test_builder_read_back(U):
-    columns = [speed_column(q, U) for q in ("F_s", "sigma_max", "state")] + [speed_column("dF_s", U, "x_bar")]
-    assert find_speed_column(columns, "F_s", U) == columns[0]
-    assert find_speed_column(columns, "dF_s", U, "x_bar") == columns[3]
-
-
-def test_find_speed_column_missing():
-    with pytest.raises(KeyError, match=r"F_s\(U=9\) \[-\]"):
-        find_speed_column(HISTORY_COLUMNS, "F_s", 9.0)
-
-
-def test_crossings_text_round_trip():
-    cross = [Crossing(7.04, "flutter", "onset", 1.3), Crossing(8.1, "divergence", "recovery", 0.0)]
-    text = format_crossings(cross)
-    assert text == "flutter onset 7.0400; divergence recovery 8.1000"
-    assert parse_crossings(text) == [("flutter", "onset", 7.04), ("divergence", "recovery", 8.1)]
-    assert format_crossings([]) == "" and parse_crossings("") == [] and parse_crossings(float("nan")) == []
-
-
-def test_parse_crossings_rejects_malformed():
-    with pytest.raises(ValueError, match="crossings item"):
-        parse_crossings("flutter onset")
 
 
 def test_unstable_step():

@@ -42,7 +42,7 @@ _EXPORTS = {
 _SUBMODULES = {"answer", "cases", "claims", "cli", "contracts", "control", "cost_grid_kernel", "costs", "evaluation",
                "flutter", "lqr_status", "matrix_checks", "models", "plots", "products", "reporting", "riccati", "ridges",
                "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability", "style", "supported",
-               "sweeps", "tailoring", "tailoring_settings", "theodorsen",
+               "sweeps", "tailoring", "tailoring_history", "tailoring_settings", "theodorsen",
                "transmission_zeros", "verify"}
 
 __all__ = list(_EXPORTS)

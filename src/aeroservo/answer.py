@@ -10,8 +10,8 @@ supported candidate's two tailoring histories, so that the figures can show how 
 reconstructions the evidence cannot tell apart spread.
 
 Tables (:data:`ANSWER_TABLES`) are the paper's tables with a ``candidate`` column first; the
-histories keep the columns the figures draw (:data:`HISTORY_COLUMNS`). The per-speed stability
-indices and sensitivities of the runs with Roger's lag states (``lag_realisation: roger``, whose
+histories keep the fields the figures draw (:data:`HISTORY_FIELDS`, columns :data:`HISTORY_COLUMNS`).
+The per-speed stability indices and sensitivities of the runs with Roger's lag states (``lag_realisation: roger``, whose
 lag poles repeat once per degree of freedom, so their eigenvectors are not unique) were measured
 to move by up to 80 % between BLAS kernels, a reference no rebuild could meet; the default's
 whole history is Figs. 7 and 10's own table. When the
@@ -35,9 +35,10 @@ from .evaluation import tailoring_history
 from .products import closed_loop_tables, open_loop_tables, root_locus_table
 from .search import DEFAULT_ID, Dimension, candidate_config
 from .supported import adopted
+from .tailoring_history import RECORD_COLUMNS, TailoringHistory
 
-__all__ = ["ANSWER_TABLES", "RUN_TABLES", "HISTORY_COLUMNS", "search_default_row", "answer_configs", "airfoil_answer",
-           "aircraft_answer"]
+__all__ = ["ANSWER_TABLES", "RUN_TABLES", "HISTORY_FIELDS", "HISTORY_COLUMNS", "search_default_row", "answer_configs",
+           "airfoil_answer", "aircraft_answer"]
 
 #: Table ids of the answer's data, by the figure of the paper they stand beside.
 ANSWER_TABLES: Mapping[str, str] = {"fig06": "answer_fig06_boundaries", "fig07": "answer_fig07_histories",
@@ -45,8 +46,11 @@ ANSWER_TABLES: Mapping[str, str] = {"fig06": "answer_fig06_boundaries", "fig07":
 #: The answer tables each tailoring run's job makes (the airfoil's also Fig. 6's, the aircraft's Fig. 13's).
 RUN_TABLES: Mapping[str, tuple[str, str]] = {"airfoil": ("fig06", "fig07"), "aircraft": ("fig10", "fig13")}
 
-#: The columns of a tailoring history kept in the answer's tables, the design parameters after ``cycle``.
-HISTORY_COLUMNS: tuple[str, ...] = ("objective_U [-]", "stable_up_to [-]", "lp_status", "stop_reason")
+#: The record fields of a tailoring history kept in the answer's tables, after ``cycle`` and the
+#: design parameters (:meth:`aeroservo.tailoring_history.TailoringHistory.summary_frame`).
+HISTORY_FIELDS: tuple[str, ...] = ("objective_U", "stable_up_to", "lp_status", "stop_reason")
+#: Their columns: ``objective_U [-]``, ``stable_up_to [-]``, ``lp_status``, ``stop_reason``.
+HISTORY_COLUMNS: tuple[str, ...] = tuple(RECORD_COLUMNS[f] for f in HISTORY_FIELDS)
 
 _DEFAULT_TEXT = re.compile(r"\(default (?P<value>.*)\)\s*$", re.S)
 
@@ -122,9 +126,9 @@ def _history(case: Case, run: str) -> pd.DataFrame:
     return tailoring_history(case.model(run))
 
 
-def _drawn(history: pd.DataFrame, case: Case, run: str) -> pd.DataFrame:
-    """The columns of a history the answer keeps: ``cycle``, the design parameters, :data:`HISTORY_COLUMNS`."""
-    return history.loc[:, ["cycle", *case.model(run).run.settings["parameters"], *HISTORY_COLUMNS]]
+def _drawn(history: pd.DataFrame) -> pd.DataFrame:
+    """The columns of a history the answer keeps: ``cycle``, the design parameters, :data:`HISTORY_FIELDS`."""
+    return TailoringHistory.from_frame(history).summary_frame(HISTORY_FIELDS)
 
 
 def _envelope(case: Case) -> pd.DataFrame:
@@ -157,7 +161,7 @@ def airfoil_answer(cases: Mapping[str, Case], compared: Sequence[str]) -> dict[s
     envelopes = {cid: _envelope(cases[cid]) for cid in compared}
     envelope = _with_candidate(envelopes)
     envelope.insert(1, "loop", envelope.pop("loop"))
-    histories = {cid: _drawn(_history(case, "airfoil"), case, "airfoil") for cid, case in cases.items()}
+    histories = {cid: _drawn(_history(case, "airfoil")) for cid, case in cases.items()}
     return {ANSWER_TABLES["fig06"]: envelope, ANSWER_TABLES["fig07"]: _with_candidate(histories)}
 
 
@@ -183,5 +187,5 @@ def aircraft_answer(cases: Mapping[str, Case], compared: Sequence[str]) -> dict[
     histories = {cid: _history(case, "aircraft") for cid, case in cases.items()}
     loci = {cid: root_locus_table(cases[cid].aircraft, cases[cid].root_locus["aircraft"], histories[cid])[0]
             for cid in compared}
-    drawn = {cid: _drawn(history, cases[cid], "aircraft") for cid, history in histories.items()}
+    drawn = {cid: _drawn(history) for cid, history in histories.items()}
     return {ANSWER_TABLES["fig10"]: _with_candidate(drawn), ANSWER_TABLES["fig13"]: _with_candidate(loci)}

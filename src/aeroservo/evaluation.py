@@ -38,8 +38,9 @@ FINAL_DESIGN_TABLES = ("fig08_poles_zeros", "fig12_poles_zeros")
 
 
 def tailoring_history(case: ModelCase, *, max_cycles: int | None = None) -> pd.DataFrame:
-    """One tailoring run's history (Figs. 7, 10, 11), one row per cycle, the stop reason on
-    the last row.
+    """One tailoring run's history (Figs. 7, 10, 11) in its table form, one row per cycle, the
+    stop reason on the last row: the table the claims read
+    (:meth:`aeroservo.tailoring_history.TailoringHistory.from_frame` reads it back).
 
     Parameters
     ----------
@@ -53,10 +54,7 @@ def tailoring_history(case: ModelCase, *, max_cycles: int | None = None) -> pd.D
     if max_cycles is not None:
         settings["max_cycles"] = int(max_cycles)
     result = tailor(case.at(tail_ratio=run.tail_ratio), run.design0, settings)
-    history = result.history.copy()
-    history["stop_reason"] = ""
-    history.loc[history.index[-1], "stop_reason"] = result.stop_reason
-    return history
+    return result.tailoring_history.with_stop_reason(result.stop_reason).frame()
 
 
 def _check_fidelity(fidelity: str) -> None:

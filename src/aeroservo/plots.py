@@ -15,9 +15,9 @@ from matplotlib.figure import Figure
 from matplotlib.patheffects import withStroke
 from matplotlib.ticker import MaxNLocator
 
-from .contracts import speed_columns
 from .lqr_status import is_usable_lqr_status
 from .style import figure_size, ink_on, legend_below, styled
+from .tailoring_history import TailoringHistory
 
 __all__ = ["SYMBOLS", "math_text", "in_notation", "boundaries_plot", "envelope_plot", "cost_contour_plot",
            "pole_zero_plot",
@@ -420,35 +420,38 @@ def root_locus_plot(data: pd.DataFrame, *, panels: str | None = None, time_scale
 
 
 @in_notation
-def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | None = None) -> Figure:
+def tailoring_history_plot(history: TailoringHistory | pd.DataFrame, parameters, *,
+                           title: str | None = None) -> Figure:
     """Design-cycle history (Figs. 7, 10): (a) parameters, (b) stability indices per cycle.
 
     Parameters
     ----------
-    history : DataFrame
-        One row per cycle with ``cycle``, a column per parameter, ``objective_U [-]`` and
-        ``F_s(U=<u>) [-]`` per evaluated speed.
+    history : TailoringHistory or DataFrame
+        The run's history (:class:`~aeroservo.tailoring_history.TailoringHistory`), or its table
+        form: it needs the design parameters, ``objective_U`` and ``F_s`` at every speed.
     parameters : sequence of str
         Parameter columns to draw, each on its own axis in panel (a).
     title : str, optional
         Figure title.
     """
+    history = TailoringHistory.of(history)
+    cycles = history.cycles
     fig = Figure(figsize=figure_size("page", 4.0), layout="constrained")
     left, right = fig.subfigures(1, 2, width_ratios=[1, 1.15])
     axes = left.subplots(len(parameters), 1, sharex=True, squeeze=False)[:, 0]
     for ax, name in zip(axes, parameters):
-        ax.plot(history["cycle"], history[name], "o-", ms=3.5, lw=1.3)
+        ax.plot(cycles, history.values(name), "o-", ms=3.5, lw=1.3)
         ax.set_ylabel(math_text(name))
         ax.grid(True)
     axes[0].set_title("(a) design parameters")
     _cycle_axis(axes[-1])  # the parameter axes share it
     ax = right.subplots()
-    speeds = speed_columns(history.columns, "F_s")
-    objective = history["objective_U [-]"].to_numpy()
-    for i, (U, col) in enumerate(speeds.items()):
-        ax.plot(history["cycle"], history[col], "o-", ms=3, lw=1.1, color=f"C{i % 10}", label=rf"$F_{{s{U:g}}}$")
+    objective = history.objective_U
+    for i, U in enumerate(history.speeds):
+        F = history.F_s(U)
+        ax.plot(cycles, F, "o-", ms=3, lw=1.1, color=f"C{i % 10}", label=rf"$F_{{s{U:g}}}$")
         is_obj = np.isclose(objective, U)
-        ax.scatter(history["cycle"][is_obj], history[col][is_obj], s=60, facecolors="none", edgecolors="k", lw=0.8)
+        ax.scatter(cycles[is_obj], F[is_obj], s=60, facecolors="none", edgecolors="k", lw=0.8)
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_yscale("symlog", linthresh=1.0)  # the sign matters most; large indices compressed
     _cycle_axis(ax)
@@ -462,13 +465,14 @@ def tailoring_history_plot(history: pd.DataFrame, parameters, *, title: str | No
 
 
 @in_notation
-def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: str | None = None) -> Figure:
+def sensitivity_history_plot(history: TailoringHistory | pd.DataFrame, parameter: str, *,
+                             title: str | None = None) -> Figure:
     """Optimal sensitivities ``dF_s(U)/d<parameter>`` against design cycle (Fig. 11).
 
     Parameters
     ----------
-    history : DataFrame
-        Tailoring history with ``cycle`` and the sensitivity columns of ``parameter``.
+    history : TailoringHistory or DataFrame
+        Tailoring history (or its table form) with the sensitivities to ``parameter``.
     parameter : str
         Design parameter whose sensitivities are drawn.
     title : str, optional
@@ -476,9 +480,9 @@ def sensitivity_history_plot(history: pd.DataFrame, parameter: str, *, title: st
     """
     fig = Figure(figsize=figure_size("column", 3.2), layout="constrained")
     ax = fig.subplots()
-    columns = speed_columns(history.columns, "dF_s", parameter)
-    for i, (U, col) in enumerate(columns.items()):
-        ax.plot(history["cycle"], history[col], "o-", ms=3, lw=1.1, color=f"C{i % 10}",
+    history = TailoringHistory.of(history)
+    for i, U in enumerate(history.speeds):
+        ax.plot(history.cycles, history.dF_s(U, parameter), "o-", ms=3, lw=1.1, color=f"C{i % 10}",
                 label=rf"$\partial F_{{s{U:g}}}/\partial {math_text(parameter).strip('$')}$")
     ax.axhline(0.0, color="k", lw=0.8)
     _cycle_axis(ax)

@@ -258,9 +258,9 @@ def _airfoil_envelope_rows(airfoil, law, a_e, U_des, U_max, sweep_points):
 def _tailoring_rows(label, model, design0, settings):
     from .tailoring import tailor
 
-    final = tailor(model, design0, settings).history.iloc[-1]
-    return ([(f"{label} tailoring final {name}", float(final[name])) for name in settings["parameters"]]
-            + [(f"{label} tailoring final stable U", float(final["stable_up_to [-]"]))])
+    history = tailor(model, design0, settings).tailoring_history
+    return ([(f"{label} tailoring final {name}", float(history.values(name)[-1])) for name in settings["parameters"]]
+            + [(f"{label} tailoring final stable U", float(history.stable_up_to[-1]))])
 
 
 def sweep_table(results) -> pd.DataFrame:

@@ -84,14 +84,15 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import pandas as pd
 from scipy.optimize import linprog
 
 from . import sensitivity as sens
-from .contracts import format_crossings, speed_column
 from .stability import stability_boundaries
+from .tailoring_history import TailoringHistory
 # the settings' parser and its names are aeroservo.tailoring's public names too
 from .tailoring_settings import (INDETERMINATE_POLICIES, MOVE_LIMIT_POLICIES, OBJECTIVE_RULES, TailoringSettings,
                                  invalid_setting, parse_settings, validate_settings)
@@ -118,8 +119,11 @@ class TailoringRun:
 
     Attributes
     ----------
+    tailoring_history : TailoringHistory
+        One entry per evaluated design (module docstring; :mod:`aeroservo.tailoring_history`).
     history : DataFrame
-        One row per evaluated design (module docstring; columns listed in :func:`tailor`).
+        Its table form (:meth:`~aeroservo.tailoring_history.TailoringHistory.frame`; columns listed
+        in :func:`tailor`), made once, on first use.
     final_design : dict of str to float
         The last evaluated design (every key of ``design0``).
     stop_reason : str
@@ -130,10 +134,15 @@ class TailoringRun:
         The validated settings, defaults filled in.
     """
 
-    history: pd.DataFrame
+    tailoring_history: TailoringHistory
     final_design: dict
     stop_reason: str
     settings: dict
+
+    @cached_property
+    def history(self) -> pd.DataFrame:
+        """The history's table form, one row per evaluated design."""
+        return self.tailoring_history.frame()
 
 
 @dataclass(frozen=True)
@@ -376,24 +385,22 @@ def _evaluate(model, design, st: TailoringSettings) -> _Evaluation:
 
 
 def _history_row(cycle, design, ev: _Evaluation, st: TailoringSettings, to_seconds) -> dict:
-    """The history row of an evaluated design, its LP columns not yet filled (``tailor`` lists them)."""
-    params, speeds, sb = st.parameters, st.speeds, ev.boundaries
-    row: dict = {"cycle": cycle, **{p: design[p] for p in params}}
-    row.update({k: v for k, v in design.items() if k not in params})
-    row.update({speed_column("F_s", u): r.F for u, r in zip(speeds, ev.results)})
-    row.update({speed_column("sigma_max", u): r.sigma_max * to_seconds for u, r in zip(speeds, ev.results)})
-    row.update({speed_column("critical_imag", u): r.critical.imag * to_seconds for u, r in zip(speeds, ev.results)})
-    row.update({speed_column("critical_kind", u): sens.eigenvalue_kind(r.critical) for u, r in zip(speeds, ev.results)})
-    row.update({speed_column("state", u): ev.states[u] for u in speeds})
-    row.update({speed_column("dF_s", u, p): r.gradient[p] for u, r in zip(speeds, ev.results) for p in params})
-    row.update({"objective_U [-]": np.nan, "lp_status": "not_solved", "active_constraints": "",
-                "predicted_dF_k [-]": np.nan, "achieved_dF_k [-]": np.nan, "free_parameters": "",
-                "constrained": "", "step_applied": False, **{f"d{p}": 0.0 for p in params},
-                "lqr_status": ev.law.lqr_status,
-                "stable_up_to [-]": (_stable_up_to(sb, ev.results[0].sigma_max, speeds[0])
-                                     if sb is not None else np.nan),
-                "crossings": format_crossings(sb.crossings)
-                if sb is not None else "", "note": ""})
+    """The history entry of an evaluated design (:meth:`TailoringHistory.from_cycles`), its LP
+    record not yet filled."""
+    params, speeds, sb, results = st.parameters, st.speeds, ev.boundaries, ev.results
+    per_speed = {"F_s": [r.F for r in results], "sigma_max": [r.sigma_max * to_seconds for r in results],
+                 "critical_imag": [r.critical.imag * to_seconds for r in results],
+                 "critical_kind": [sens.eigenvalue_kind(r.critical) for r in results],
+                 "state": [ev.states[u] for u in speeds]}
+    row: dict = {"cycle": cycle, "design": {**{p: design[p] for p in params},
+                                            **{k: v for k, v in design.items() if k not in params}},
+                 "per_speed": per_speed, "dF_s": {p: [r.gradient[p] for r in results] for p in params},
+                 "objective_U": np.nan, "lp_status": "not_solved", "active_constraints": "",
+                 "predicted_dF_k": np.nan, "achieved_dF_k": np.nan, "free_parameters": "",
+                 "constrained": "", "step_applied": False, "steps": {p: 0.0 for p in params},
+                 "lqr_status": ev.law.lqr_status,
+                 "stable_up_to": (_stable_up_to(sb, results[0].sigma_max, speeds[0]) if sb is not None else np.nan),
+                 "crossings": sb.crossings if sb is not None else (), "note": ""}
     if sb is not None and not sb.consistent:
         row["note"] = f"stability boundaries inconsistent: {sb.message}"
     return row
@@ -472,9 +479,9 @@ def _cycle_lp(st: TailoringSettings, design, objective, constraints, labels, fre
                          constraint_labels=labels)
     row["lp_status"] = lp.status
     row["active_constraints"] = "; ".join(lp.active)
-    row["predicted_dF_k [-]"] = lp.predicted
+    row["predicted_dF_k"] = lp.predicted
     for p, d in zip(params, lp.dp):
-        row[f"d{p}"] = float(d)
+        row["steps"][p] = float(d)
     if lp.message:
         row["note"] = lp.message
     return lp
@@ -523,7 +530,7 @@ def _plan_step(st: TailoringSettings, ev: _Evaluation, design, cycle, row, certi
     k = _objective_index(st.objective_rule, st.speeds, ev)
     if k is None:
         return "all_stable", None
-    row["objective_U [-]"] = st.speeds[k]
+    row["objective_U"] = st.speeds[k]
     rules.track_objective(st.speeds[k], ev.results[k].F, st.no_progress)
     free_names = _free_for_cycle(st.free, cycle + 1)
     free = np.array([p in free_names for p in st.parameters])
@@ -689,20 +696,20 @@ def tailor(model, design0: Mapping, settings: Mapping) -> TailoringRun:
         evaluation = _evaluate(model, design, st)
         row = _history_row(cycle, design, evaluation, st, to_seconds)
         if st.move_limit_policy != "fixed":  # the default's columns stay as they were
-            row.update({f"move_limit_{p}": float(m) for p, m in zip(st.parameters, move)})
+            row["move_limits"] = {p: float(m) for p, m in zip(st.parameters, move)}
         if previous is not None:  # achieved change of the previous cycle's objective
             i_prev, u_prev, F_prev = previous
-            rows[i_prev]["achieved_dF_k [-]"] = evaluation.results[st.speeds.index(u_prev)].F - F_prev
+            rows[i_prev]["achieved_dF_k"] = evaluation.results[st.speeds.index(u_prev)].F - F_prev
         rows.append(row)
         stop_reason, lp = _plan_step(st, evaluation, design, cycle, row, certified, rules, move)
         _note_constant_repeated(row, evaluation, st)
         if stop_reason:
             break
-        Uk = row["objective_U [-]"]
+        Uk = row["objective_U"]
         previous = (len(rows) - 1, Uk, evaluation.results[st.speeds.index(Uk)].F)
         design = _apply_step(design, st, lp.dp)
         move, last_moves = next_move_limits(move, last_moves, lp.dp, st.move_limit_policy)
         row["step_applied"] = True
         cycle += 1
-    return TailoringRun(history=pd.DataFrame(rows), final_design=dict(design), stop_reason=stop_reason,
-                        settings=st.as_dict())
+    return TailoringRun(tailoring_history=TailoringHistory.from_cycles(st.speeds, st.parameters, rows),
+                        final_design=dict(design), stop_reason=stop_reason, settings=st.as_dict())

@@ -9,6 +9,7 @@ import pandas as pd
 from aeroservo.workflow import adapter
 from aeroservo.plots import (boundaries_plot, cost_contour_plot, envelope_plot, pole_zero_plot, root_locus_plot,
                              sensitivity_history_plot, tailoring_history_plot)
+from aeroservo.tailoring_history import TailoringHistory
 
 
 def open_loop_aircraft(data, p):
@@ -45,12 +46,14 @@ def root_locus(data, p):
 
 def tailoring_history(data, p):
     """Figs. 7, 10: design-cycle history of a tailoring run."""
-    return tailoring_history_plot(pd.read_csv(data["history"]), p["parameters"], title=p["title"])
+    history = TailoringHistory.from_frame(pd.read_csv(data["history"]))
+    return tailoring_history_plot(history, p["parameters"], title=p["title"])
 
 
 def sensitivity_history(data, p):
     """Fig. 11: optimal sensitivities of the stability indices per design cycle."""
-    return sensitivity_history_plot(pd.read_csv(data["history"]), p["parameter"], title=p["title"])
+    history = TailoringHistory.from_frame(pd.read_csv(data["history"]))
+    return sensitivity_history_plot(history, p["parameter"], title=p["title"])
 
 
 DRAWERS = {f.__name__: f for f in (open_loop_aircraft, envelope, cost_contours, pole_zero, root_locus,

@@ -9,14 +9,15 @@ from aeroservo.workflow import adapter
 from aeroservo.cases import Grid, ModelCase, grid_values
 from aeroservo.evaluation import tailoring_history
 from aeroservo.products import pole_zero_table, root_locus_table
+from aeroservo.tailoring_history import TailoringHistory
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821
 out = snakemake.output  # noqa: F821
 case = ModelCase.from_config(**p.case)
 history = tailoring_history(case)
-log.info("stopped after %d cycles: %s; final design %s", len(history) - 1, history["stop_reason"].iloc[-1],
-         history.iloc[-1][list(case.run.design0)].to_dict())
+run = TailoringHistory.from_frame(history)
+log.info("stopped after %d cycles: %s; final design %s", len(run.cycles) - 1, run.stop_reason, run.final_design)
 history = adapter.write_csv_read_back(history, out.history)
 
 loci, laws = root_locus_table(case, grid_values(p.U), history)

@@ -52,13 +52,12 @@ All functions are pure: no file is read or written here (the adapter
 ``workflow/scripts/evaluate_claims.py`` does that), and a check never looks at any table other
 than the ones its record declares.
 
-Tailoring histories (tables ``fig07_airfoil_history``, ``fig10_aircraft_history``) are read
-with the columns of :func:`aeroservo.tailoring.tailor`: ``cycle``, one column per design
-parameter (``a_e``, ``U_des``, ``x_bar``, ``Q_theta``, with or without a unit suffix such as
-``" [-]"``), ``objective_U [-]``, ``F_s(U=<u>) [-]``, ``sigma_max(U=<u>) [1/s]``,
-``critical_imag(U=<u>) [1/s]``, ``critical_kind(U=<u>)``,
-``dF_s(U=<u>)/d<name>`` and ``crossings`` (``"flutter onset 7.0400; ..."``), found and read with
-:mod:`aeroservo.contracts`. Row ``cycle = c`` holds the design after ``c`` cycles.
+Tailoring histories (tables ``fig07_airfoil_history``, ``fig10_aircraft_history``, the table
+form of :class:`aeroservo.tailoring_history.TailoringHistory`) are read back with
+:meth:`~aeroservo.tailoring_history.TailoringHistory.from_frame` and read through its accessors
+(the design per cycle, ``objective_U``, ``F_s(U)``, ``sigma_max(U)``, ``critical(U)``,
+``dF_s(U, parameter)``, ``crossings(cycle)``); no check names a history's column. Row
+``cycle = c`` holds the design after ``c`` cycles.
 
 The subpackage's modules, each of one concern (their public names are importable from here too):
 :mod:`~aeroservo.claims.records` (the record, the reading, the verdicts and the discrepancy,

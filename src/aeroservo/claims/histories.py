@@ -1,50 +1,47 @@
 """The checks of the tailoring histories (Figs. 7 and 9-13), read from the tables
-``fig07_airfoil_history`` and ``fig10_aircraft_history`` (:mod:`aeroservo.claims`, their columns).
+``fig07_airfoil_history`` and ``fig10_aircraft_history`` (:mod:`aeroservo.claims`), each read
+back as a :class:`~aeroservo.tailoring_history.TailoringHistory` in one place (:func:`_history`)
+and read through its accessors.
 """
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Mapping
 
 import numpy as np
-import pandas as pd
 
-from ..contracts import find_speed_column, parse_crossings
+from ..tailoring_history import TailoringHistory
 from .records import ClaimCheck, Reading, discrepancy
 from .tables import fmt
 
 
-def _column(frame: pd.DataFrame, name: str) -> str:
-    """The column called ``name`` or ``name [unit]``."""
-    if name in frame.columns:
-        return name
-    matches = [c for c in frame.columns if re.fullmatch(re.escape(name) + r"\s*\[.*\]", str(c))]
-    if not matches:
-        raise KeyError(f"table has no column {name!r} (columns: {list(frame.columns)})")
-    return matches[0]
-
-
-def _history(data: Mapping, name: str) -> pd.DataFrame:
+def _history(data: Mapping, name: str) -> TailoringHistory:
+    """The history table ``name`` of ``data``, its rows in cycle order, as a typed history."""
     frame = data[name]
     if frame.empty:
         raise ValueError(f"{name} has no rows")
-    return frame.sort_values("cycle", kind="stable").reset_index(drop=True)
+    return TailoringHistory.from_frame(frame.sort_values("cycle", kind="stable").reset_index(drop=True))
 
 
-def _first_cycle(history: pd.DataFrame, mask) -> int | None:
+def _first_cycle(history: TailoringHistory, mask) -> int | None:
     mask = np.asarray(mask, dtype=bool)
-    return int(history["cycle"].to_numpy()[mask][0]) if mask.any() else None
+    return int(np.asarray(history.cycles)[mask][0]) if mask.any() else None
 
 
-def _reached(history: pd.DataFrame, U: float) -> tuple[int | None, str]:
+def _row(history: TailoringHistory, cycle: int) -> int | None:
+    """The row of ``cycle`` (the first, as a table indexed by cycle gives), or None."""
+    rows = np.flatnonzero(np.asarray(history.cycles) == cycle)
+    return int(rows[0]) if rows.size else None
+
+
+def _reached(history: TailoringHistory, U: float) -> tuple[int | None, str]:
     """First cycle whose objective is above ``U`` (stable through U) and, if stability through U
     is lost again later, the cycles where that happens."""
-    above = history["objective_U [-]"].to_numpy(dtype=float) > U
+    above = history.objective_U > U
     first = _first_cycle(history, above)
     if first is None:
         return None, f"never stable through {U:g}"
-    cycles = history["cycle"].to_numpy()
+    cycles = np.asarray(history.cycles)
     lost = [int(c) for c, ok in zip(cycles, above) if c > first and not ok]
     text = f"stable through {U:g} from cycle {first}"
     if lost:
@@ -55,15 +52,15 @@ def _reached(history: pd.DataFrame, U: float) -> tuple[int | None, str]:
 def initial_objective(claim, data, context) -> Reading:
     """Cycle 0's objective speed of the claim's history."""
     h = _history(data, claim.sources[0])
-    U0 = float(h["objective_U [-]"].iloc[0])
+    U0 = float(h.objective_U[0])
     return Reading(U0, f"first objective U = {fmt(U0, 0)}", "objective_U [-] of cycle 0")
 
 
 def initial_objective_and_index(claim, data, context) -> Reading:
     """Cycle 0's objective speed and its stability index at ``claim.where["F_s at"]``."""
     h = _history(data, claim.sources[0])
-    U0, U = float(h["objective_U [-]"].iloc[0]), claim.where["F_s at"]
-    F = float(h[find_speed_column(h.columns, "F_s", U)].iloc[0])
+    U0, U = float(h.objective_U[0]), claim.where["F_s at"]
+    F = float(h.F_s(U)[0])
     return Reading({"objective": U0, "F_s": F}, f"first objective U = {fmt(U0, 0)}; F_s({U:g}) = {F:.3f}", "cycle 0")
 
 
@@ -82,10 +79,10 @@ def first_step(claim, data, context) -> Reading:
     """The change of each design parameter of ``claim.paper`` in the first cycle; one part per
     parameter: it moves in the paper's direction (``"up"`` or ``"down"``)."""
     h = _history(data, claim.sources[0])
-    columns = {name: _column(h, name) for name in claim.paper}
-    if len(h) < 2:
+    values = {name: h.values(name) for name in claim.paper}
+    if len(h.cycles) < 2:
         return Reading(None, "no step taken", "history has one row")
-    changes = {name: float(h[column].iloc[1] - h[column].iloc[0]) for name, column in columns.items()}
+    changes = {name: float(v[1] - v[0]) for name, v in values.items()}
     return Reading(tuple(change > 0 if claim.paper[name] == "up" else change < 0 for name, change in changes.items()),
                    "cycle 1: " + ", ".join(f"delta {name} = {change:+.3f}" for name, change in changes.items()),
                    "rows cycle 0 and 1")
@@ -95,11 +92,10 @@ def stability_lost_again(claim, data, context) -> Reading:
     """The first cycle after which the objective falls back to ``claim.where["U"]`` from above
     and a_e then decreases (a second flutter mode regained by moving the shear centre forward)."""
     h = _history(data, claim.sources[0])
-    a, U = _column(h, "a_e"), claim.where["U"]
-    obj = h["objective_U [-]"].to_numpy(dtype=float)
-    cycles = h["cycle"].to_numpy()
-    events = [int(cycles[i]) for i in range(1, len(h))
-              if obj[i] <= U < obj[i - 1] and (i + 1 >= len(h) or h[a].iloc[i + 1] < h[a].iloc[i])]
+    a, U = h.values("a_e"), claim.where["U"]
+    obj, cycles = h.objective_U, np.asarray(h.cycles)
+    events = [int(cycles[i]) for i in range(1, len(cycles))
+              if obj[i] <= U < obj[i - 1] and (i + 1 >= len(cycles) or a[i + 1] < a[i])]
     if not events:
         return Reading(None, f"stability at {U:g} never lost after being reached",
                        f"objective_U falling back to {U:g}")
@@ -120,7 +116,7 @@ def never_stable_at(claim, data, context) -> Reading:
     """The stability index at ``claim.where["U"]`` over all cycles; one part: never negative."""
     h = _history(data, claim.sources[0])
     U = claim.where["U"]
-    F = h[find_speed_column(h.columns, "F_s", U)].to_numpy(dtype=float)
+    F = h.F_s(U)
     c = _first_cycle(h, F < 0)
     text = f"min F_s({U:g}) = {np.nanmin(F):.3f}" + ("" if c is None else f"; negative from cycle {c}")
     return Reading((c is None,), text, f"F_s(U={U:g}) over all cycles")
@@ -128,7 +124,7 @@ def never_stable_at(claim, data, context) -> Reading:
 
 def last_cycle(claim, data, context) -> Reading:
     """The largest cycle number of the claim's history."""
-    last = int(_history(data, claim.sources[0])["cycle"].iloc[-1])
+    last = int(_history(data, claim.sources[0]).cycles[-1])
     return Reading(last, f"last cycle {last}", "largest cycle number")
 
 
@@ -136,7 +132,7 @@ def final_value(claim, data, context) -> Reading:
     """The last row's value of the design parameter ``claim.where["parameter"]``."""
     h = _history(data, claim.sources[0])
     name = claim.where["parameter"]
-    value = float(h[_column(h, name)].iloc[-1])
+    value = float(h.values(name)[-1])
     return Reading(value, f"final {name} = {value:.3f}", f"{name} of the last row")
 
 
@@ -144,14 +140,14 @@ def final_change(claim, data, context) -> Reading:
     """The change of ``claim.where["parameter"]`` from the first row to the last."""
     h = _history(data, claim.sources[0])
     name = claim.where["parameter"]
-    column = _column(h, name)
-    first, last = h[column].iloc[0], h[column].iloc[-1]
+    first, last = h.values(name)[[0, -1]]
     return Reading(float(last - first), f"final {name} = {last:.3f} (initial {first:.3f})",
                    f"{name} first and last rows")
 
 
-def _last_crossings(h: pd.DataFrame) -> list[tuple[str, str, float]]:
-    return parse_crossings(h["crossings"].iloc[-1]) if "crossings" in h else []
+def _last_crossings(h: TailoringHistory) -> tuple:
+    """The last row's crossings ``(kind, direction, U [-])``; none if the history records none."""
+    return h.crossings(int(h.cycles[-1])) if h.crossing_cells is not None else ()
 
 
 def final_instabilities(claim, data, context) -> Reading:
@@ -182,13 +178,14 @@ def sensitivity_grew(claim, data, context) -> Reading:
     """|dF_s(U)/dQ_theta| before and after the cycles ``claim.where["cycles"]`` at each speed of
     ``claim.where["U"]``; one part per speed: it grew."""
     before_cycle, after_cycle = claim.where["cycles"]
-    h = _history(data, claim.sources[0]).set_index("cycle")
-    if not {before_cycle, after_cycle} <= set(h.index):
+    h = _history(data, claim.sources[0])
+    before_row, after_row = _row(h, before_cycle), _row(h, after_cycle)
+    if before_row is None or after_row is None:
         return Reading(None, f"history shorter than {after_cycle} cycles", f"rows {before_cycle} and {after_cycle}")
     grew, text = [], []
     for U in claim.where["U"]:
-        col = find_speed_column(h.columns, "dF_s", U, "Q_theta")
-        before, after = abs(float(h.loc[before_cycle, col])), abs(float(h.loc[after_cycle, col]))
+        dF = h.dF_s(U, "Q_theta")
+        before, after = abs(float(dF[before_row])), abs(float(dF[after_row]))
         grew.append(after > before)
         text.append(f"|dF_s({U:g})/dQ_theta| {before:.3g} -> {after:.3g}")
     return Reading(tuple(grew), "; ".join(text), f"rows cycle {before_cycle} and {after_cycle}")
@@ -197,8 +194,8 @@ def sensitivity_grew(claim, data, context) -> Reading:
 def final_structure(claim, data, context) -> Reading:
     """The first and last rows' values of the parameters of ``claim.paper``."""
     h = _history(data, claim.sources[0])
-    first = {name: float(h[_column(h, name)].iloc[0]) for name in claim.paper}
-    last = {name: float(h[_column(h, name)].iloc[-1]) for name in claim.paper}
+    first = {name: float(h.values(name)[0]) for name in claim.paper}
+    last = {name: float(h.values(name)[-1]) for name in claim.paper}
     return Reading({"first": first, "last": last},
                    "final " + ", ".join(f"{name} = {value:.3f}" for name, value in last.items()), "last row")
 
@@ -236,7 +233,7 @@ def hump(claim, data, context) -> Reading:
     humps = [c[2] for i, c in enumerate(cross)
              if c[0] == "flutter" and c[1] == "onset" and U - width <= c[2] <= U + width
              and any(d[0] == "flutter" and d[1] == "recovery" for d in cross[i + 1:])]
-    sigma = float(h[find_speed_column(h.columns, "sigma_max", U)].iloc[-1])
+    sigma = float(h.sigma_max(U)[-1])
     text = (f"hump onset at {humps[0]:.2f}; " if humps else f"no hump crossing in [{U - width:g}, {U + width:g}]; ") + \
         f"sigma_max({U:g}) = {sigma:.3f} 1/s"
     return Reading((bool(humps) or -claim.reproduced["sigma_max"] <= sigma <= 0,), text, "last row")
@@ -250,9 +247,8 @@ def initial_divergence(claim, data, context) -> Reading:
     h = _history(data, claim.sources[0])
     diverging, text = [], []
     for U in claim.paper["U"]:
-        sigma = float(h[find_speed_column(h.columns, "sigma_max", U)].iloc[0])
-        kind = str(h[find_speed_column(h.columns, "critical_kind", U)].iloc[0])
-        kind = kind if kind in ("real", "complex") else "no"   # "" (a failed LQR) reads back as NaN
+        sigma, kind = float(h.sigma_max(U)[0]), h.critical_kind(U)[0]
+        kind = kind if kind in ("real", "complex") else "no"   # "" where the LQR failed
         diverging.append(kind == "real" and sigma > 0)
         text.append(f"U = {U:g}: {kind} root, sigma_max {sigma:+.3f} 1/s")
     return Reading(tuple(diverging), "cycle 0: " + "; ".join(text), "critical eigenvalue of cycle 0")
