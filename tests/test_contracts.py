@@ -1,5 +1,6 @@
-"""Tests for the data contracts (aeroservo.contracts): each builder read back by its parser (a tailoring
-history's columns: tests/test_tailoring_history.py)."""
+"""Tests for the names one module writes and another reads: the catalogue's table ids
+(aeroservo.catalogue) and what a crossing means for the unstable count (aeroservo.stability);
+a tailoring history's columns: tests/test_tailoring_history.py."""
 import dataclasses
 from pathlib import Path
 
@@ -9,7 +10,7 @@ import yaml
 from aeroservo import claims, evaluation
 from aeroservo.cases import Case
 from aeroservo.catalogue import CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id, udes_label
-from aeroservo.contracts import unstable_step
+from aeroservo.stability import unstable_step
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
 

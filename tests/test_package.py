@@ -94,7 +94,7 @@ def test_every_module_of_the_package_is_a_listed_submodule():
 
 def test_the_module_files_of_the_tests_include_the_claims_subpackage():
     names = {_name(path) for path in _module_files()}
-    assert {"claims/__init__.py", "claims/records.py", "contracts.py"} <= names
+    assert {"claims/__init__.py", "claims/records.py", "stability.py"} <= names
     assert not any(name.startswith("workflow/") for name in names)
 
 
@@ -138,7 +138,7 @@ def test_no_module_uses_another_modules_private_names():
 
 
 # The package's one I/O command may name its reference folder's files; every other module speaks of
-# table ids (aeroservo.contracts), and the workflow alone says which file holds a table.
+# table ids (aeroservo.catalogue), and the workflow alone says which file holds a table.
 FILE_NAMING_MODULES = {"cli.py"}
 
 
@@ -161,7 +161,7 @@ def test_the_csv_finder_sees_code_and_skips_docstrings():
 def test_no_data_file_name_in_src_outside_the_command():
     found = {(_name(path), line, text) for path in _module_files()
              if _name(path) not in FILE_NAMING_MODULES for line, text in _csv_literals(path.read_text())}
-    assert not found, f"file names in src (use a table id of aeroservo.contracts): {sorted(found)}"
+    assert not found, f"file names in src (use a table id of aeroservo.catalogue): {sorted(found)}"
 
 
 def test_unknown_attribute_names_itself():
@@ -267,9 +267,9 @@ def test_the_rule_inputs_import_scan_reads_what_python_imports():
 def test_the_import_scan_resolves_a_subpackage_s_relative_imports():
     from aeroservo.workflow.sources import sibling_imports
 
-    text = ("from .records import Claim\nfrom . import tables\nfrom ..contracts import x\n"
+    text = ("from .records import Claim\nfrom . import tables\nfrom ..stability import x\n"
             "from .. import ridges\ndef f():\n    from ..evaluation import (\n        a,\n        b,\n    )\n")
-    expected = {"claims.records", "claims.tables", "contracts", "ridges", "evaluation"}
+    expected = {"claims.records", "claims.tables", "stability", "ridges", "evaluation"}
     assert sibling_imports(text, "claims") == _ast_sibling_imports(text, "claims") == expected
     assert sibling_imports("from .claims.records import Claim\n") == {"claims"}  # its __init__ imports the rest
     with pytest.raises(ValueError, match="beyond the package"):

@@ -39,7 +39,7 @@ _EXPORTS = {
     "t_functions": "theodorsen",
     "theodorsen_function": "theodorsen",
 }
-_SUBMODULES = {"answer", "cases", "catalogue", "claims", "cli", "contracts", "control", "cost_grid_kernel", "costs", "evaluation",
+_SUBMODULES = {"answer", "cases", "catalogue", "claims", "cli", "control", "cost_grid_kernel", "costs", "evaluation",
                "flutter", "lqr_status", "matrix_checks", "models", "plots", "products", "reporting", "riccati", "ridges",
                "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability", "style", "supported",
                "sweeps", "tailoring", "tailoring_history", "tailoring_settings", "theodorsen",

@@ -20,7 +20,6 @@ import numpy as np
 import pandas as pd
 from scipy import linalg, optimize
 
-from .contracts import unstable_step
 from .models import check_model
 
 __all__ = [
@@ -30,11 +29,40 @@ __all__ = [
     "stable_up_to_from",
     "bialternate_sum",
     "KS_SETS",
+    "unstable_step",
     "TIME_UNITS",
     "ks_members",
     "stability_index",
     "boundaries_table",
 ]
+
+#: Eigenvalues a crossing of each kind moves across the imaginary axis: a complex pair for
+#: flutter, one real eigenvalue for divergence.
+_CROSSING_SIZE: Mapping[str, int] = {"flutter": 2, "divergence": 1}
+_CROSSING_SIGN: Mapping[str, int] = {"onset": 1, "recovery": -1}
+
+
+def unstable_step(kind: str, direction: str) -> int:
+    """Change of the number of unstable eigenvalues as the airspeed rises through a crossing.
+
+    Parameters
+    ----------
+    kind : {"flutter", "divergence"}
+        A flutter crossing moves a complex pair, a divergence crossing one real eigenvalue.
+    direction : {"onset", "recovery"}
+        Onset adds them to the unstable count, recovery removes them.
+
+    Returns
+    -------
+    int
+        +2, +1, -1 or -2.
+    """
+    if kind not in _CROSSING_SIZE:
+        raise ValueError(f"invalid crossing kind = {kind!r}: must be one of {list(_CROSSING_SIZE)}")
+    if direction not in _CROSSING_SIGN:
+        raise ValueError(f"invalid crossing direction = {direction!r}: must be one of {list(_CROSSING_SIGN)}")
+    return _CROSSING_SIGN[direction] * _CROSSING_SIZE[kind]
+
 
 #: Crossings are sought in (U_FLOOR * min(U_max, FLOOR_SCALE), U_max]; U = 0 itself is a
 #: degenerate point. The floor stops growing beyond FLOOR_SCALE so that a wide range does not

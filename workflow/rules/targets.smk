@@ -24,7 +24,7 @@ def study_data(root):
 
 # The search's answer in the default build (workflow/rules/answer.smk): the default beside the best
 # supported reconstruction, rebuilt on the paper's grids from the committed supported set. Its table
-# ids are aeroservo.answer.ANSWER_TABLES (the search's own modules, contracts.py among them, are
+# ids are aeroservo.answer.ANSWER_TABLES (the search's own modules are
 # left alone: editing them would invalidate the search's finished chunks).
 from aeroservo.answer import (
     ANSWER_TABLES,

@@ -11,9 +11,8 @@ import numpy as np
 import pandas as pd
 
 from ..catalogue import closed_loop_table_id
-from ..contracts import unstable_step
 from ..lqr_status import is_usable_lqr_status
-from ..stability import stable_up_to_from
+from ..stability import stable_up_to_from, unstable_step
 from .records import ClaimCheck, Reading, discrepancy
 from .tables import AIRFOIL_OPEN, AIRFOIL_OPEN_CROSSINGS, BODY_FREEDOM_MAX, fmt, plunge_frequency, rows_nearest
 
