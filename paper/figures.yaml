@@ -26,7 +26,7 @@ figures:
       the fuselage and only stabilises pitch.
     claims: []
     rules: [fig01]
-    src: [aeroservo.schematic.aircraft_schematic_plot, aeroservo.cases.aircraft_from_config]
+    src: [aeroservo.figures.schematic.aircraft_schematic_plot, aeroservo.pipeline.cases.aircraft_from_config]
     data: [results/data/fig01_geometry.csv]
     not_built: the schematic rule did not run
 
@@ -43,7 +43,7 @@ figures:
       those of the wing section alone.
     claims: [fig02_bff_suppressed, fig02_isolated_airfoil_limit, fig02_aft_lowers_divergence]
     rules: [aircraft_open_loop_boundaries, figures_paper]
-    src: [aeroservo.stability.boundaries_table, aeroservo.stability.stability_boundaries, aeroservo.plots.boundaries_plot]
+    src: [aeroservo.physics.stability.boundaries_table, aeroservo.physics.stability.stability_boundaries, aeroservo.figures.plots.boundaries_plot]
     data: [results/data/fig02_boundaries.csv, results/data/fig02_crossings.csv]
     not_built: the open-loop boundary rules did not run
 
@@ -59,7 +59,7 @@ figures:
       uncontrollable.
     claims: [fig03_peak_elastic, fig03_ridge_7_8]
     rules: [cost_grid, figures_paper]
-    src: [aeroservo.control.cost_grid, aeroservo.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
+    src: [aeroservo.design.control.cost_grid, aeroservo.linalg.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.figures.plots.cost_contour_plot]
     data: [results/data/fig03_cost.csv, results/data/fig03_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
 
@@ -74,7 +74,7 @@ figures:
       cost peaks of Fig. 3; the h̃ and α_e zeros also come close to the body-freedom flutter pole.
     claims: [fig04_zeros_cluster_flutter, fig04_zeros_near_body_freedom]
     rules: [aircraft_pole_zero, figures_paper]
-    src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
+    src: [aeroservo.design.control.pole_zero_migration, aeroservo.design.control.channel_zeros, aeroservo.figures.plots.pole_zero_plot]
     data: [results/data/fig04_poles_zeros.csv]
     not_built: the pole-zero rules did not run
 
@@ -90,7 +90,7 @@ figures:
       authors' report). J is low near a_e = 0 and everywhere at U_des = 5.5.
     claims: [fig05_peak_elastic, fig05_second_region_divergence, fig05_low_cost_near_midchord, fig05_udes55_low]
     rules: [cost_grid, figures_paper]
-    src: [aeroservo.control.cost_grid, aeroservo.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.plots.cost_contour_plot]
+    src: [aeroservo.design.control.cost_grid, aeroservo.linalg.cost_grid_kernel.cost_grid_from_coefficients, aeroservo.figures.plots.cost_contour_plot]
     data: [results/data/fig05_cost.csv, results/data/fig05_open_loop_boundaries.csv]
     not_built: the cost-grid rules did not run
 
@@ -110,8 +110,8 @@ figures:
     claims: [fig06_envelope_extended, fig06_cl_divergence_below_ol, fig06_stable_at_design_speed,
              fig06_other_design_speeds, fig06_forward_little_benefit]
     rules: [airfoil_boundaries_paper, figures_paper]
-    src: [aeroservo.control.closed_loop_boundaries, aeroservo.control.lqr_design, aeroservo.stability.boundaries_table,
-          aeroservo.flutter.exact_flutter_table, aeroservo.plots.envelope_plot]
+    src: [aeroservo.design.control.closed_loop_boundaries, aeroservo.design.control.lqr_design, aeroservo.physics.stability.boundaries_table,
+          aeroservo.physics.flutter.exact_flutter_table, aeroservo.figures.plots.envelope_plot]
     data: [results/data/fig06_open_loop_boundaries.csv, results/data/fig06_closed_loop_udes6.0_boundaries.csv,
            results/data/fig06_closed_loop_udes6.0_crossings.csv, results/data/fig06_exact_flutter.csv]
     not_built: the closed-loop boundary rules did not run
@@ -130,7 +130,7 @@ figures:
     claims: [fig07_initial_objective, fig07_first_step, fig07_second_flutter_mode, fig07_stable_7_8_by_cycle_7,
              fig07_9_unreachable, fig07_stopped_cycle_11, fig07_final_a_e, fig07_final_udes]
     rules: [airfoil_tailoring, figures_paper]
-    src: [aeroservo.tailoring.tailor, aeroservo.sensitivity.index_and_gradient, aeroservo.plots.tailoring_history_plot]
+    src: [aeroservo.design.tailoring.tailor, aeroservo.design.sensitivity.index_and_gradient, aeroservo.figures.plots.tailoring_history_plot]
     data: [results/data/fig07_airfoil_history.csv]
     not_built: the tailoring rules did not run
 
@@ -146,7 +146,7 @@ figures:
       stable and the α_e zero has moved far into the left half-plane, away from the pole.
     claims: [fig08_mode_stabilised, fig08_alpha_zero_moves_left]
     rules: [airfoil_pole_zero, figures_paper]
-    src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
+    src: [aeroservo.design.control.pole_zero_migration, aeroservo.design.control.channel_zeros, aeroservo.figures.plots.pole_zero_plot]
     data: [results/data/fig08_poles_zeros.csv]
     not_built: the pole-zero rules did not run
 
@@ -160,7 +160,7 @@ figures:
       The final design balances two different flutter modes.
     claims: [fig09_final_two_flutter_modes]
     rules: [airfoil_tailoring, figures_paper]
-    src: [aeroservo.control.closed_loop_root_locus, aeroservo.control.design_law, aeroservo.plots.root_locus_plot]
+    src: [aeroservo.design.control.closed_loop_root_locus, aeroservo.design.control.design_law, aeroservo.figures.plots.root_locus_plot]
     data: [results/data/fig09_root_locus.csv]
     not_built: the tailoring rules did not run
 
@@ -176,7 +176,7 @@ figures:
       by cycle 16; no further progress is made and the run stops at cycle 19.
     claims: [fig10_initial_objective, fig10_stable_6_by_cycle_12, fig10_stable_7_by_cycle_16, fig10_stopped_cycle_19]
     rules: [aircraft_tailoring, figures_paper]
-    src: [aeroservo.tailoring.tailor, aeroservo.sensitivity.index_and_gradient, aeroservo.plots.tailoring_history_plot]
+    src: [aeroservo.design.tailoring.tailor, aeroservo.design.sensitivity.index_and_gradient, aeroservo.figures.plots.tailoring_history_plot]
     data: [results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run
 
@@ -191,7 +191,7 @@ figures:
       pitch weighting becomes a more effective stabiliser at 4 and 5.
     claims: [fig11_q_theta_more_effective]
     rules: [aircraft_tailoring, figures_paper]
-    src: [aeroservo.sensitivity.index_and_gradient, aeroservo.plots.sensitivity_history_plot]
+    src: [aeroservo.design.sensitivity.index_and_gradient, aeroservo.figures.plots.sensitivity_history_plot]
     data: [results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run
 
@@ -207,7 +207,7 @@ figures:
       better controllability.
     claims: [fig12_modified_structure, fig12_open_loop_flutter_lowered, fig12_zeros_separated]
     rules: [aircraft_tailoring, figures_paper]
-    src: [aeroservo.control.pole_zero_migration, aeroservo.control.channel_zeros, aeroservo.plots.pole_zero_plot]
+    src: [aeroservo.design.control.pole_zero_migration, aeroservo.design.control.channel_zeros, aeroservo.figures.plots.pole_zero_plot]
     data: [results/data/fig12_poles_zeros.csv]
     not_built: the tailoring rules did not run
 
@@ -222,6 +222,6 @@ figures:
       flutter mode near U = 5.
     claims: [fig13_initial_divergence_4_5, fig13_final_flutter_7_04, fig13_hump_near_5]
     rules: [aircraft_tailoring, figures_paper]
-    src: [aeroservo.control.closed_loop_root_locus, aeroservo.control.design_law, aeroservo.plots.root_locus_plot]
+    src: [aeroservo.design.control.closed_loop_root_locus, aeroservo.design.control.design_law, aeroservo.figures.plots.root_locus_plot]
     data: [results/data/fig13_root_locus.csv, results/data/fig10_aircraft_history.csv]
     not_built: the tailoring rules did not run

@@ -24,7 +24,7 @@
 # compute them, the reconstruction's assumptions and the check of this build's data against the
 # committed references. The model is derived in `paper/model.md` in the repository.
 #
-# Verdicts: **reproduced** (holds within the tolerance stated in `aeroservo.claims`),
+# Verdicts: **reproduced** (holds within the tolerance stated in `aeroservo.paper.claims`),
 # **qualitatively** (the feature is there, its size or place is not), **not** (absent or
 # contradicted), **pending** (the pipeline does not produce the data yet). The *explanation*
 # column names the assumption that explains a gap.
@@ -98,7 +98,7 @@ def image(path: str) -> str:
 
 # %%
 # the table of contents: filled in from the exported page's headings (workflow/scripts/render_report.py)
-from aeroservo.reporting import CONTENTS_PLACEHOLDER
+from aeroservo.tools.reporting import CONTENTS_PLACEHOLDER
 
 display(HTML(CONTENTS_PLACEHOLDER))
 
@@ -194,7 +194,7 @@ for fig in FIGURES:
 # %%
 import os
 
-from aeroservo.reporting import downscaled_png, override_rows
+from aeroservo.tools.reporting import downscaled_png, override_rows
 
 PAGE_FOLDER = "results/report"  # where this page is written: links to files are relative to it
 
@@ -505,7 +505,7 @@ ANSWER_SENTENCES = {
                     "half plane is an instability.",
 }
 if SEARCH is not None and SUPPORTED is not None:
-    from aeroservo.supported import answer_labels
+    from aeroservo.paper.supported import answer_labels
 
     labels = answer_labels(SEARCH, SUPPORTED)
     parts = [f"<p>Compared: {esc(' and '.join(labels.values()))}.</p>"]

@@ -13,8 +13,10 @@ import pytest
 import yaml
 from matplotlib.figure import Figure
 
-from aeroservo import answer, evaluation, plots, search, supported
-from aeroservo.cases import Case
+from aeroservo.paper import answer, search, supported
+from aeroservo.pipeline import evaluation
+from aeroservo.figures import plots
+from aeroservo.pipeline.cases import Case
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))

@@ -1,4 +1,4 @@
-"""Models built from the configuration sections (aeroservo.cases), as every rule builds them."""
+"""Models built from the configuration sections (aeroservo.pipeline.cases), as every rule builds them."""
 import copy
 from pathlib import Path
 
@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from aeroservo import Aircraft, Airfoil
-from aeroservo.cases import ModelCase, model_from_config
+from aeroservo.pipeline.cases import ModelCase, model_from_config
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
 
@@ -34,7 +34,7 @@ def _with(name, **entry):
 
 
 def test_unweighted_flap_states_zero_q_on_beta_in_the_law_and_the_runs():
-    from aeroservo.cases import control_settings, tailoring_settings
+    from aeroservo.pipeline.cases import control_settings, tailoring_settings
 
     airfoil, aircraft = Airfoil(), Aircraft(airfoil=Airfoil())
     assert control_settings(CONFIG["control"], CONFIG["assumptions"], airfoil)["Q"] is None  # the paper's Q = I
@@ -48,7 +48,7 @@ def test_unweighted_flap_states_zero_q_on_beta_in_the_law_and_the_runs():
 
 
 def test_numeric_weighting_and_x0_reading_pass_through():
-    from aeroservo.cases import control_settings
+    from aeroservo.pipeline.cases import control_settings
 
     settings = control_settings(CONFIG["control"], {**_with("lqr_weighting", value=10.0),
                                                     "initial_rate_units": {"value": "rad_per_s"}}, Airfoil())
@@ -61,7 +61,7 @@ def test_numeric_weighting_and_x0_reading_pass_through():
     ("lqr_weighting", {"value": 500.0}, r"lqr_weighting\.value"),
 ])
 def test_bad_assumption_range_is_named(name, entry, needle):
-    from aeroservo.cases import check_assumption_ranges
+    from aeroservo.pipeline.cases import check_assumption_ranges
 
     check_assumption_ranges(CONFIG["assumptions"])  # the shipped ranges hold their values
     with pytest.raises(ValueError, match=needle):
@@ -72,8 +72,10 @@ def test_the_configured_sweep_points_reach_every_stability_check(monkeypatch):
     """``stability.sweep_points`` is read as written: the tailoring runs (through their settings),
     the assumptions sweep's key results and the weighting study cross-check with it, not with the
     default (a spy on every stability_boundaries call records what it was given)."""
-    from aeroservo import stability, sweeps, tailoring
-    from aeroservo.evaluation import tailoring_history
+    from aeroservo.physics import stability
+    from aeroservo.pipeline import sweeps
+    from aeroservo.design import tailoring
+    from aeroservo.pipeline.evaluation import tailoring_history
 
     seen, real = [], stability.stability_boundaries
 
@@ -94,9 +96,9 @@ def test_the_configured_sweep_points_reach_every_stability_check(monkeypatch):
     assert len(seen) > 10 and set(seen) == {points}
 
 
-# --- the typed case (aeroservo.cases.Case) -----------------------------------------------------
+# --- the typed case (aeroservo.pipeline.cases.Case) -----------------------------------------------------
 
-from aeroservo.cases import CASE_PARTS, MODEL_KINDS, Case, Grid, case_config  # noqa: E402
+from aeroservo.pipeline.cases import CASE_PARTS, MODEL_KINDS, Case, Grid, case_config  # noqa: E402
 
 PART_CHOICES = [(), ("lqr",), ("stability",), ("lqr", "stability"), ("tailoring",)]
 

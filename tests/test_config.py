@@ -12,12 +12,12 @@ import yaml
 
 import numpy as np
 
-from aeroservo.cases import (airfoil_from_config, aircraft_from_config, check_assumption_ranges, control_settings,
+from aeroservo.pipeline.cases import (airfoil_from_config, aircraft_from_config, check_assumption_ranges, control_settings,
                              tailoring_settings)
-from aeroservo.control import cost_grid, lqr_design
-from aeroservo.models import Aircraft
-from aeroservo.tailoring import validate_settings
-from aeroservo.catalogue import udes_label
+from aeroservo.design.control import cost_grid, lqr_design
+from aeroservo.physics.models import Aircraft
+from aeroservo.design.tailoring import validate_settings
+from aeroservo.pipeline.catalogue import udes_label
 from aeroservo.workflow.config_checks import ConfigError, config_errors, grid_override_errors, load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,5 +1,5 @@
 """Tests for the names one module writes and another reads: the catalogue's table ids
-(aeroservo.catalogue) and what a crossing means for the unstable count (aeroservo.stability);
+(aeroservo.pipeline.catalogue) and what a crossing means for the unstable count (aeroservo.physics.stability);
 a tailoring history's columns: tests/test_tailoring_history.py."""
 import dataclasses
 from pathlib import Path
@@ -7,10 +7,11 @@ from pathlib import Path
 import pytest
 import yaml
 
-from aeroservo import claims, evaluation
-from aeroservo.cases import Case
-from aeroservo.catalogue import CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id, udes_label
-from aeroservo.stability import unstable_step
+from aeroservo.paper import claims
+from aeroservo.pipeline import evaluation
+from aeroservo.pipeline.cases import Case
+from aeroservo.pipeline.catalogue import CLOSED_LOOP_TABLES, TABLE_IDS, check_table_id, closed_loop_table_id, udes_label
+from aeroservo.physics.stability import unstable_step
 
 CONFIG = yaml.safe_load((Path(__file__).resolve().parents[1] / "workflow" / "config" / "config.yaml").read_text())
 
@@ -59,9 +60,9 @@ def test_a_claim_on_an_undeclared_table_is_refused():
         dataclasses.replace(record, id="test_typo", sources=("fig02_crossing",))
 
 
-# --- the catalogue of tables (aeroservo.catalogue) -----------------------------------------------
+# --- the catalogue of tables (aeroservo.pipeline.catalogue) -----------------------------------------------
 
-from aeroservo import catalogue  # noqa: E402
+from aeroservo.pipeline import catalogue  # noqa: E402
 
 
 def test_every_table_record_is_consistent():

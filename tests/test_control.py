@@ -4,10 +4,10 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
-from aeroservo.control import (channel_zeros, closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law,
+from aeroservo.design.control import (channel_zeros, closed_loop_boundaries, closed_loop_root_locus, cost_grid, design_law,
                                design_weights, initial_state, lqr_design, output_weights, pole_zero_migration,
                                weighting_time_scale)
-from aeroservo.stability import stability_boundaries
+from aeroservo.physics.stability import stability_boundaries
 
 X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}
 
@@ -137,8 +137,8 @@ def test_channel_zeros_make_the_transfer_function_vanish(output):
 def test_channels_zeros_are_each_outputs_channel_zeros_exactly():
     # the pole-zero tables take all outputs of one airspeed together (shared balancing and
     # controllable part): each channel bit for bit as from its own call, on this machine
-    from aeroservo.control import channels_zeros
-    from aeroservo.transmission_zeros import siso_zeros
+    from aeroservo.design.control import channels_zeros
+    from aeroservo.linalg.transmission_zeros import siso_zeros
 
     ac = Aircraft(tail_ratio=0.5)
     outputs = ["theta", "h", "alpha_e"]

@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from aeroservo.costs import build_cpu_estimate, duration_text
-from aeroservo.search import deep_merge
+from aeroservo.tools.costs import build_cpu_estimate, duration_text
+from aeroservo.paper.search import deep_merge
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import pkgutil
 import re
 
 import aeroservo
@@ -36,10 +37,17 @@ def _public_objects(module):
             yield f"{module.__name__}.{name}", obj
 
 
+def _layer_modules():
+    """Each layer's modules and subpackages (a subpackage through its ``__all__``), the plumbing aside."""
+    for layer in aeroservo.LAYERS[:-1]:
+        package = importlib.import_module(f"aeroservo.{layer}")
+        for info in pkgutil.iter_modules(package.__path__):
+            yield importlib.import_module(f"aeroservo.{layer}.{info.name}")
+
+
 def _all_public():
     seen = {}
-    modules = [aeroservo] + [importlib.import_module(f"aeroservo.{m}")
-                             for m in sorted(aeroservo._SUBMODULES)]
+    modules = [aeroservo, *_layer_modules()]
     for module in modules:
         for qualname, obj in _public_objects(module):
             seen.setdefault(id(obj), (qualname, obj))
@@ -133,7 +141,7 @@ def offences(qualname, obj) -> list[str]:
 def test_public_objects_found():
     names = [qualname for qualname, _ in PUBLIC]
     assert len(names) > 50
-    assert "aeroservo.flutter.aerodynamic_matrix" in names
+    assert "aeroservo.physics.flutter.aerodynamic_matrix" in names
 
 
 def test_every_public_docstring_documents_its_parameters_with_units():

@@ -1,12 +1,13 @@
-"""Tests of the exact-Theodorsen flutter oracle (aeroservo.flutter)."""
+"""Tests of the exact-Theodorsen flutter oracle (aeroservo.physics.flutter)."""
 import numpy as np
 import pandas as pd
 import pytest
 from scipy import optimize, special
 
 import aeroservo
-from aeroservo import JONES_WAGNER, Airfoil, flutter
-from aeroservo.flutter import (
+from aeroservo import JONES_WAGNER, Airfoil
+from aeroservo.physics import flutter
+from aeroservo.physics.flutter import (
     ExactFlutterResult,
     aerodynamic_matrices,
     aerodynamic_matrix,
@@ -17,7 +18,7 @@ from aeroservo.flutter import (
     kmethod_sweep,
     structural_matrices,
 )
-from aeroservo.stability import boundaries_table
+from aeroservo.physics.stability import boundaries_table
 from spectra import assert_same_spectrum
 
 # Hodges & Pierce's section (Introduction to Structural Dynamics and Aeroelasticity, ch. 5):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from aeroservo import Aircraft, Airfoil
-from aeroservo.theodorsen import JONES_WAGNER, section_loads
+from aeroservo.physics.theodorsen import JONES_WAGNER, section_loads
 from spectra import assert_same_spectrum
 
 
@@ -209,8 +209,8 @@ def test_state_space_takes_one_airspeed():
 
 @pytest.mark.parametrize("model", [Airfoil(), Aircraft(tail_ratio=0.5)])
 def test_own_state_space_is_assembled_once_and_read_only(model, monkeypatch):
-    import aeroservo.models as models
-    from aeroservo.control import lqr_design
+    import aeroservo.physics.models as models
+    from aeroservo.design.control import lqr_design
 
     calls = []
     assemble = models._assemble
@@ -277,7 +277,7 @@ def test_mid_chord_plunge_makes_b_independent_of_the_structural_design(kind):
 
 @pytest.mark.parametrize("model", [Airfoil(), Aircraft(tail_ratio=0.5)])
 def test_equal_models_share_one_assembly(model, monkeypatch):
-    import aeroservo.models as models
+    import aeroservo.physics.models as models
 
     calls = []
     assemble = models._assemble

@@ -13,26 +13,27 @@ import pytest
 import yaml
 
 import aeroservo
-from aeroservo import cli
+from aeroservo.tools import cli
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "src" / "aeroservo"
 
 
 def _module_files():
-    """Every module of the package but the pipeline's plumbing (aeroservo.workflow): ``*.py`` and
-    the files of each subpackage of ``aeroservo._SUBMODULES`` (``claims/*.py``)."""
-    subpackages = sorted(PACKAGE / name for name in aeroservo._SUBMODULES if (PACKAGE / name).is_dir())
-    return sorted(PACKAGE.glob("*.py")) + [path for folder in subpackages for path in sorted(folder.glob("*.py"))]
+    """Every module of the package but the pipeline's plumbing (aeroservo.workflow): its
+    ``__init__.py`` and every module of each layer (``physics/models.py``,
+    ``paper/claims/records.py``)."""
+    layers = [PACKAGE / name for name in aeroservo.LAYERS if name != "workflow"]
+    return [PACKAGE / "__init__.py"] + [path for layer in layers for path in sorted(layer.rglob("*.py"))]
 
 
 def _package_of(path):
-    """The subpackage of aeroservo the module file ``path`` is in (``"claims"``), or ``""``."""
+    """The subpackage of aeroservo the module file ``path`` is in (``"paper.claims"``), or ``""``."""
     return "" if path.parent == PACKAGE else ".".join(path.parent.relative_to(PACKAGE).parts)
 
 
 def _name(path):
-    """``path`` as the tests name it: relative to the package (``claims/records.py``)."""
+    """``path`` as the tests name it: relative to the package (``paper/claims/records.py``)."""
     return str(path.relative_to(PACKAGE))
 
 
@@ -59,8 +60,8 @@ def test_import_loads_no_numerics_until_a_name_is_used(tmp_path):
 
 
 def test_figure_functions_load_neither_scipy_nor_pyplot(tmp_path):
-    # the figure jobs import only aeroservo.plots (Fig. 1's schematic builds the model, so needs scipy)
-    code = ("import sys, aeroservo.plots; "
+    # the figure jobs import only aeroservo.figures.plots (Fig. 1's schematic builds the model, so needs scipy)
+    code = ("import sys, aeroservo.figures.plots; "
             "print('scipy' in sys.modules, 'matplotlib.pyplot' in sys.modules)")
     done = _run_python(code, tmp_path)
     assert done.returncode == 0, done.stderr
@@ -70,7 +71,7 @@ def test_figure_functions_load_neither_scipy_nor_pyplot(tmp_path):
 def test_the_modules_every_snakemake_start_up_imports_leave_scipy_stats_out(tmp_path):
     # common.smk imports these at parse time (every build, dry run and test that runs Snakemake);
     # scipy.stats alone takes about 1 s to import, so the search imports its Sobol sampler lazily
-    code = ("import sys, aeroservo.search, aeroservo.cases, aeroservo.tailoring, aeroservo.products; "
+    code = ("import sys, aeroservo.paper.search, aeroservo.pipeline.cases, aeroservo.design.tailoring, aeroservo.pipeline.products; "
             "print('scipy.stats' in sys.modules)")
     done = _run_python(code, tmp_path)
     assert done.returncode == 0, done.stderr
@@ -81,21 +82,41 @@ def test_every_public_name_and_submodule_resolves():
     for name in aeroservo.__all__:
         assert getattr(aeroservo, name) is getattr(importlib.import_module(
             f"aeroservo.{aeroservo._EXPORTS[name]}"), name)
-    assert aeroservo.stability is importlib.import_module("aeroservo.stability")
+    assert aeroservo.physics is importlib.import_module("aeroservo.physics")
     assert set(aeroservo.__all__) <= set(dir(aeroservo))
 
 
-def test_every_module_of_the_package_is_a_listed_submodule():
-    files = {p.stem for p in PACKAGE.glob("*.py")} - {"__init__"}
-    subpackages = {p.parent.name for p in PACKAGE.glob("*/__init__.py")} - {"workflow"}  # the plumbing
-    assert files | subpackages == aeroservo._SUBMODULES
-    assert not files & subpackages
+def test_every_module_is_in_a_layer():
+    assert {p.stem for p in PACKAGE.glob("*.py")} == {"__init__"}
+    assert {p.parent.name for p in PACKAGE.glob("*/__init__.py")} == set(aeroservo.LAYERS) == aeroservo._SUBMODULES
 
 
-def test_the_module_files_of_the_tests_include_the_claims_subpackage():
+def test_the_module_files_of_the_tests_include_every_layer_and_the_claims():
     names = {_name(path) for path in _module_files()}
-    assert {"claims/__init__.py", "claims/records.py", "stability.py"} <= names
+    assert {"paper/claims/__init__.py", "paper/claims/records.py", "physics/stability.py"} <= names
     assert not any(name.startswith("workflow/") for name in names)
+
+
+def _layer(dotted: str) -> int:
+    return aeroservo.LAYERS.index(dotted.split(".")[0])
+
+
+def test_no_layer_imports_one_above_it():
+    """Each module imports only from its own layer and the ones below (aeroservo.LAYERS): the
+    physics knows nothing of the pipeline, the pipeline nothing of the paper's claims."""
+    from aeroservo.workflow.sources import sibling_imports
+
+    upward = {_name(path): sorted(m for m in sibling_imports(path.read_text(), _package_of(path))
+                                  if _layer(m) > _layer(_package_of(path)))
+              for path in _module_files() if path.parent != PACKAGE}
+    assert not {name: found for name, found in upward.items() if found}
+
+
+def test_the_layering_test_sees_an_upward_import():
+    from aeroservo.workflow.sources import sibling_imports
+
+    found = sibling_imports("from ..pipeline.cases import Case\n", "physics")
+    assert found == {"pipeline.cases"} and _layer("pipeline.cases") > _layer("physics")
 
 
 def test_every_relative_import_of_a_name_from_the_package_names_a_module():
@@ -138,8 +159,8 @@ def test_no_module_uses_another_modules_private_names():
 
 
 # The package's one I/O command may name its reference folder's files; every other module speaks of
-# table ids (aeroservo.catalogue), and the workflow alone says which file holds a table.
-FILE_NAMING_MODULES = {"cli.py"}
+# table ids (aeroservo.pipeline.catalogue), and the workflow alone says which file holds a table.
+FILE_NAMING_MODULES = {"tools/cli.py"}
 
 
 def _csv_literals(source: str) -> list[tuple[int, str]]:
@@ -161,7 +182,7 @@ def test_the_csv_finder_sees_code_and_skips_docstrings():
 def test_no_data_file_name_in_src_outside_the_command():
     found = {(_name(path), line, text) for path in _module_files()
              if _name(path) not in FILE_NAMING_MODULES for line, text in _csv_literals(path.read_text())}
-    assert not found, f"file names in src (use a table id of aeroservo.catalogue): {sorted(found)}"
+    assert not found, f"file names in src (use a table id of aeroservo.pipeline.catalogue): {sorted(found)}"
 
 
 def test_unknown_attribute_names_itself():
@@ -171,7 +192,7 @@ def test_unknown_attribute_names_itself():
 
 def test_console_script_is_registered():
     scripts = {ep.name: ep.value for ep in importlib.metadata.entry_points(group="console_scripts")}
-    assert scripts.get("aeroservo") == "aeroservo.cli:main"
+    assert scripts.get("aeroservo") == "aeroservo.tools.cli:main"
     assert (Path(sys.executable).parent / "aeroservo").is_file()
 
 
@@ -222,7 +243,7 @@ def test_a_wheel_builds_and_installs_in_a_fresh_venv(tmp_path):
     modules = {f"aeroservo/{p.relative_to(PACKAGE).as_posix()}" for p in PACKAGE.rglob("*.py")
                if "__pycache__" not in p.parts}
     assert modules <= names, sorted(modules - names)
-    assert "aeroservo/aeroservo.mplstyle" in names  # the figure style (aeroservo.style.STYLE)
+    assert "aeroservo/figures/aeroservo.mplstyle" in names  # the figure style (aeroservo.figures.style.STYLE)
     assert f"aeroservo-{PYPROJECT['version']}.dist-info/licenses/LICENSE" in names, sorted(names)
     python = venv / "bin" / "python"
     alone = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # nothing but the venv
@@ -240,16 +261,16 @@ def test_a_wheel_builds_and_installs_in_a_fresh_venv(tmp_path):
 
 def _ast_sibling_imports(text, package=""):
     """What :func:`aeroservo.workflow.sources.sibling_imports` should give, from the syntax tree: a
-    relative import resolved from ``package`` (``from .x.y import z`` in ``claims``: ``claims.x``)."""
+    relative import resolved from ``package`` (``from .x.y import z`` in ``paper``: ``paper.x.y``)."""
     found = set()
     parts = package.split(".") if package else []
     for node in ast.walk(ast.parse(text)):
         if isinstance(node, ast.ImportFrom) and node.level >= 1:
             base = parts[:len(parts) + 1 - node.level]
-            names = [alias.name for alias in node.names] if node.module is None else [node.module.split(".")[0]]
+            names = [alias.name for alias in node.names] if node.module is None else [node.module]
             found.update(".".join([*base, name]) for name in names)
         elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("aeroservo."):
-            found.add(node.module.split(".")[1])
+            found.add(node.module.removeprefix("aeroservo."))
     return found
 
 
@@ -261,19 +282,21 @@ def test_the_rule_inputs_import_scan_reads_what_python_imports():
     differ = {_name(path): sibling_imports(path.read_text(), _package_of(path))
               ^ _ast_sibling_imports(path.read_text(), _package_of(path)) for path in _module_files()}
     assert not {name: d for name, d in differ.items() if d}
-    assert sibling_imports((PACKAGE / "claims" / "__init__.py").read_text(), "claims") >= {"claims.records"}
+    claims = PACKAGE / "paper" / "claims" / "__init__.py"
+    assert sibling_imports(claims.read_text(), "paper.claims") >= {"paper.claims.records"}
 
 
 def test_the_import_scan_resolves_a_subpackage_s_relative_imports():
     from aeroservo.workflow.sources import sibling_imports
 
-    text = ("from .records import Claim\nfrom . import tables\nfrom ..stability import x\n"
-            "from .. import ridges\ndef f():\n    from ..evaluation import (\n        a,\n        b,\n    )\n")
-    expected = {"claims.records", "claims.tables", "stability", "ridges", "evaluation"}
-    assert sibling_imports(text, "claims") == _ast_sibling_imports(text, "claims") == expected
-    assert sibling_imports("from .claims.records import Claim\n") == {"claims"}  # its __init__ imports the rest
+    text = ("from .records import Claim\nfrom . import tables\nfrom ...physics.stability import x\n"
+            "from .. import search\ndef f():\n    from ...pipeline.evaluation import (\n        a,\n        b,\n    )\n")
+    expected = {"paper.claims.records", "paper.claims.tables", "physics.stability", "paper.search",
+                "pipeline.evaluation"}
+    assert sibling_imports(text, "paper.claims") == _ast_sibling_imports(text, "paper.claims") == expected
+    assert sibling_imports("from aeroservo.paper.claims import Claim\n") == {"paper.claims"}
     with pytest.raises(ValueError, match="beyond the package"):
-        sibling_imports("from ... import x\n", "claims")
+        sibling_imports("from .... import x\n", "paper.claims")
 
 
 def test_every_data_file_of_the_package_is_a_rule_input_of_its_reader():
@@ -281,7 +304,7 @@ def test_every_data_file_of_the_package_is_a_rule_input_of_its_reader():
     aeroservo.workflow.sources.DATA_FILES names it, under a module that exists."""
     from aeroservo.workflow.sources import DATA_FILES
 
-    package = ROOT / "src" / "aeroservo"
-    data = {p.name for p in package.iterdir() if p.is_file() and p.suffix not in (".py", ".pyc")}
+    data = {p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*")
+            if p.is_file() and p.suffix not in (".py", ".pyc") and "__pycache__" not in p.parts}
     assert data == {name for names in DATA_FILES.values() for name in names}
-    assert all((package / f"{module}.py").is_file() for module in DATA_FILES)
+    assert all(PACKAGE.joinpath(*module.split(".")).with_suffix(".py").is_file() for module in DATA_FILES)

@@ -15,9 +15,10 @@ import yaml
 from matplotlib.figure import Figure
 
 import search_synthetic
-from aeroservo import plots, search, style
-from aeroservo.models import Aircraft
-from aeroservo.supported import answer_labels
+from aeroservo.figures import plots, style
+from aeroservo.paper import search
+from aeroservo.physics.models import Aircraft
+from aeroservo.paper.supported import answer_labels
 
 
 def _cost_frame(failed=()):
@@ -424,9 +425,9 @@ def _synthetic_search():
 
 def _other_figures():
     """Fig. 1, the sweep, the search's figures and the rule graph."""
-    from aeroservo.rulegraph import rule_graph_plot
-    from aeroservo.schematic import aircraft_schematic_plot
-    from aeroservo.search_plots import (search_claims_plot, search_never_reproduced_plot,
+    from aeroservo.tools.rulegraph import rule_graph_plot
+    from aeroservo.figures.schematic import aircraft_schematic_plot
+    from aeroservo.figures.search_plots import (search_claims_plot, search_never_reproduced_plot,
                                         search_score_by_dimension_plot)
     sweep = _reference("assumption_sweep", dtype={"value": str}, keep_default_na=False, na_values=[""])
     edges = [("cost_grid", "figures_paper"), ("airfoil_tailoring", "figures_paper"), ("figures_paper", "report"),
@@ -450,7 +451,7 @@ _PIPELINE = {**_paper_figures(), **{f"study {k}": v for k, v in _paper_figures(S
 
 
 def test_search_figures_show_claim_ids_as_typed():
-    from aeroservo.search_plots import search_claims_plot
+    from aeroservo.figures.search_plots import search_claims_plot
     candidates = _synthetic_search()[0]
     renamed = candidates.rename(columns=lambda c: c.replace(": ", "_a_e: ", 1) if c.endswith(": verdict")
                                 or c.endswith(": discrepancy [-]") else c)

@@ -1,4 +1,4 @@
-"""The data tables in-process from a config (aeroservo.products) against the committed references."""
+"""The data tables in-process from a config (aeroservo.pipeline.products) against the committed references."""
 from __future__ import annotations
 
 import copy
@@ -11,9 +11,10 @@ import pytest
 import yaml
 
 from aeroservo.workflow import adapter
-from aeroservo import claims, evaluation, products
-from aeroservo.cases import Case, Grid
-from aeroservo.verify import compare_table, report_passed, validate_tolerances
+from aeroservo.paper import claims
+from aeroservo.pipeline import evaluation, products
+from aeroservo.pipeline.cases import Case, Grid
+from aeroservo.tools.verify import compare_table, report_passed, validate_tolerances
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"

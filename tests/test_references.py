@@ -15,7 +15,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo import cli, verify
+from aeroservo.tools import cli, verify
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"

@@ -17,8 +17,8 @@ import pytest
 import yaml
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import Case
-from aeroservo import claims
+from aeroservo.pipeline.cases import Case
+from aeroservo.paper import claims
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER_CLAIMS = ROOT / "paper" / "claims.csv"
@@ -59,7 +59,7 @@ def _data():
 
 def test_claims_tables_match_the_records():
     """paper/claims.csv holds the paper's words and the ids, paper/claims_recorded.csv the project's
-    notes in prose; the records in aeroservo.claims hold the checks."""
+    notes in prose; the records in aeroservo.paper.claims hold the checks."""
     table, recorded = _paper_claims(), _recorded()
     assert tuple(table.columns) == claims.CLAIM_TABLE_COLUMNS
     assert tuple(recorded.columns) == claims.RECORDED_COLUMNS

@@ -102,7 +102,7 @@ def test_every_study_is_shown_with_its_overrides_and_figures_beside_the_papers()
 
 
 def test_the_report_stays_small():
-    """Figures are embedded; the studies' are half-size palette copies (aeroservo.reporting)."""
+    """Figures are embedded; the studies' are half-size palette copies (aeroservo.tools.reporting)."""
     _page()
     size = REPORT.stat().st_size
     assert size < 5_000_000, f"results/report/report.html is {size / 1e6:.1f} MB"

@@ -9,7 +9,7 @@ import pytest
 from matplotlib.figure import Figure
 from nbconvert import HTMLExporter
 
-from aeroservo.rulegraph import edges_from_dot, layered_layout, rule_graph_plot
+from aeroservo.tools.rulegraph import edges_from_dot, layered_layout, rule_graph_plot
 from render_report import render_html
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""aeroservo.reporting: Snakemake's captions, the report page's contents, a study's overrides, the
+"""aeroservo.tools.reporting: Snakemake's captions, the report page's contents, a study's overrides, the
 smaller figure copies."""
 import html
 import io
@@ -12,7 +12,7 @@ from docutils.core import publish_parts
 from jinja2 import Environment
 from matplotlib import image
 
-from aeroservo import reporting
+from aeroservo.tools import reporting
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = {f["id"]: f for f in yaml.safe_load((ROOT / "paper" / "figures.yaml").read_text())["figures"]}

@@ -1,4 +1,4 @@
-"""Tests of aeroservo.riccati (checked solves, fallbacks, diagnosis, PBH) and aeroservo.cost_grid_kernel."""
+"""Tests of aeroservo.linalg.riccati (checked solves, fallbacks, diagnosis, PBH) and aeroservo.linalg.cost_grid_kernel."""
 
 import re
 from pathlib import Path
@@ -9,10 +9,10 @@ import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 from scipy.signal import place_poles
 
-from aeroservo import riccati
-from aeroservo.cost_grid_kernel import cost_grid_from_coefficients, solve_riccati_batch
-from aeroservo.lqr_status import LQR_STATUSES, LQR_USABLE_STATUSES, is_usable_lqr_status
-from aeroservo.riccati import pbh_uncontrollable_modes, solve_riccati
+from aeroservo.linalg import riccati
+from aeroservo.linalg.cost_grid_kernel import cost_grid_from_coefficients, solve_riccati_batch
+from aeroservo.linalg.lqr_status import LQR_STATUSES, LQR_USABLE_STATUSES, is_usable_lqr_status
+from aeroservo.linalg.riccati import pbh_uncontrollable_modes, solve_riccati
 from spectra import assert_same_spectrum
 
 

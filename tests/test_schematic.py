@@ -1,4 +1,4 @@
-"""Tests for the Fig. 1 model schematic (aeroservo.schematic)."""
+"""Tests for the Fig. 1 model schematic (aeroservo.figures.schematic)."""
 import io
 
 import matplotlib
@@ -10,7 +10,7 @@ import pytest
 from matplotlib.figure import Figure
 
 from aeroservo import Aircraft
-from aeroservo.schematic import aircraft_schematic_plot, schematic_geometry
+from aeroservo.figures.schematic import aircraft_schematic_plot, schematic_geometry
 
 LABELS = [r"$\theta$", r"$h$", r"$\alpha_e$", r"$\beta$", r"$\bar{x}$", r"$\bar{x}_t$", r"$b_t$"]
 

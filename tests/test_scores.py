@@ -1,4 +1,4 @@
-"""The claims as a score (aeroservo.claims.score_claims, claims_at, discrepancy) on the references."""
+"""The claims as a score (aeroservo.paper.claims.score_claims, claims_at, discrepancy) on the references."""
 from __future__ import annotations
 
 import dataclasses
@@ -12,10 +12,10 @@ import yaml
 import pytest
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import Case
-from aeroservo import claims
-from aeroservo.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
-from aeroservo.ridges import ridge_speed
+from aeroservo.pipeline.cases import Case
+from aeroservo.paper import claims
+from aeroservo.pipeline.evaluation import FINAL_DESIGN_TABLES, HISTORY_TABLES
+from aeroservo.design.ridges import ridge_speed
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "results" / "reference"

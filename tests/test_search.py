@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo import search
-from aeroservo.supported import supported_set
+from aeroservo.paper import search
+from aeroservo.paper.supported import supported_set
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
@@ -75,7 +75,7 @@ def test_unscored_claims_must_be_known_and_distinct(ids):
 
 def test_committed_unscored_claims_are_the_registry_s():
     """The search's list is the claims registered as carrying no evidence (Claim.no_evidence)."""
-    from aeroservo import claims
+    from aeroservo.paper import claims
 
     unscored = CONFIG["reconstruction_search"]["claims"]["unscored"]
     assert len(unscored) == len(set(unscored))
@@ -350,7 +350,7 @@ def test_random_partitions_by_hand():
 def test_search_plots_draw_the_synthetic_search():
     from matplotlib.figure import Figure
 
-    from aeroservo.search_plots import (search_claims_plot, search_never_reproduced_plot,
+    from aeroservo.figures.search_plots import (search_claims_plot, search_never_reproduced_plot,
                                         search_score_by_dimension_plot)
     c = _small()
     out = search.run_search(c, synthetic.evaluate)

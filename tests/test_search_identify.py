@@ -2,12 +2,12 @@
 
 A synthetic "paper" is made by the project's model itself under a known, non-default assumption
 set (:data:`TRUTH`). Its statements are the claim values (``project_value``) that
-:func:`aeroservo.claims.score_claims` reports for it at the screen fidelity. The search must find
+:func:`aeroservo.paper.claims.score_claims` reports for it at the screen fidelity. The search must find
 :data:`TRUTH` back, starting from today's default, within the sampling resolution.
 
 How the targets enter: the registered checks compare with the *paper's* numbers, so they cannot
 score against a synthetic paper. :func:`synthetic_paper_evaluator` keeps the project's machinery
-(:func:`aeroservo.search.claims_evaluator`: ``claim_tables`` -> ``score_claims``) and replaces
+(:func:`aeroservo.paper.search.claims_evaluator`: ``claim_tables`` -> ``score_claims``) and replaces
 only the comparison: a claim's discrepancy is the largest normalised distance
 ``|c - t| / (rel |t| + abs)`` between the numbers its value states for the candidate (``c``) and
 for the synthetic paper (``t``), bounded by 2 as the real checks are (``x`` up to 1 = reproduced,
@@ -27,8 +27,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo import search
-from aeroservo.claims import claims_at
+from aeroservo.paper import search
+from aeroservo.paper.claims import claims_at
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))

@@ -48,7 +48,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo import search
+from aeroservo.paper import search
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
-from aeroservo.control import lqr_design
-from aeroservo.sensitivity import (IndexGradient, index_and_gradient, indices_and_gradients, ks_sensitivity,
+from aeroservo.design.control import lqr_design
+from aeroservo.design.sensitivity import (IndexGradient, index_and_gradient, indices_and_gradients, ks_sensitivity,
                                    law_sensitivity)
 
 AIRFOIL_DESIGN = {"a_e": -0.4, "U_des": 6.0}

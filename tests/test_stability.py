@@ -4,8 +4,8 @@ import pytest
 from scipy.optimize import linear_sum_assignment
 
 from aeroservo import Aircraft, Airfoil
-from aeroservo.flutter import exact_flutter
-from aeroservo.stability import bialternate_sum, boundaries_table, ks_members, stability_boundaries, stability_index
+from aeroservo.physics.flutter import exact_flutter
+from aeroservo.physics.stability import bialternate_sum, boundaries_table, ks_members, stability_boundaries, stability_index
 
 
 def test_bialternate_sum_eigenvalues_are_pairwise_sums():
@@ -158,7 +158,7 @@ def test_wide_speed_range_keeps_every_crossing(model, U_max, onsets):
 
 
 def test_cross_check_flags_a_crossing_missed_below_the_linear_sweep(monkeypatch):
-    import aeroservo.stability as stability
+    import aeroservo.physics.stability as stability
 
     real_roots = stability._quadratic_real_roots
     # lose every flutter candidate (bialternate sums are larger than A itself)
@@ -196,7 +196,7 @@ def test_stable_up_to_from_counts_from_the_envelope_s_lower_speed():
     envelope) from 2; a divergence onset below U_low that recovers is passed over."""
     from types import SimpleNamespace as C
 
-    from aeroservo.stability import stable_up_to_from
+    from aeroservo.physics.stability import stable_up_to_from
 
     pair = [C(U=2.36, kind="flutter", direction="recovery"), C(U=6.19, kind="flutter", direction="onset")]
     assert stable_up_to_from(0.0, 2, pair) == 0.0

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from aeroservo.sweeps import sweep_table
+from aeroservo.pipeline.sweeps import sweep_table
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())
@@ -123,8 +123,8 @@ def test_sweep_table_reports_change_and_appearing_results():
 def test_a_sweep_reuses_a_key_result_part_only_for_the_same_case(monkeypatch):
     """An assumptions sweep gives each variant the rows a fresh call computes, and computes again
     only the parts whose restricted case the variant changes (here the aircraft's)."""
-    from aeroservo import sweeps
-    from aeroservo.cases import ModelCase
+    from aeroservo.pipeline import sweeps
+    from aeroservo.pipeline.cases import ModelCase
 
     heavier = copy.deepcopy(CONFIG)
     heavier["assumptions"]["body_mass_ratio"]["value"] = 2.0

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from aeroservo import Aircraft, Airfoil, PolynomialStateSpace
-from aeroservo.models import DesignRange, design_ranges
-from aeroservo.sensitivity import check_design
-from aeroservo.stability import SWEEP_POINTS
-from aeroservo.tailoring import (OBJECTIVE_RULES, TailoringSettings, classify_speed, next_move_limits,
+from aeroservo.physics.models import DesignRange, design_ranges
+from aeroservo.design.sensitivity import check_design
+from aeroservo.physics.stability import SWEEP_POINTS
+from aeroservo.design.tailoring import (OBJECTIVE_RULES, TailoringSettings, classify_speed, next_move_limits,
                                  objective_index, parse_settings, solve_design_lp, tailor, validate_settings)
 
 START = {"a_e": -0.4, "U_des": 6.0}
@@ -407,7 +407,7 @@ def test_history_records_the_least_damped_eigenvalue_of_every_speed(short_run):
 
 
 def test_critical_eigenvalue_is_the_largest_real_part_with_positive_imaginary_part():
-    from aeroservo.sensitivity import critical_eigenvalue, eigenvalue_kind
+    from aeroservo.design.sensitivity import critical_eigenvalue, eigenvalue_kind
     lam = critical_eigenvalue([-1.0, 0.5 - 3j, 0.5 + 3j, 0.2])
     assert lam == 0.5 + 3j and eigenvalue_kind(lam) == "complex"
     assert eigenvalue_kind(critical_eigenvalue([-1.0 + 2j, -1.0 - 2j, 2.52])) == "real"

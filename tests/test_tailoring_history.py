@@ -1,4 +1,4 @@
-"""The typed tailoring history (aeroservo.tailoring_history): its table form, read back, and its accessors."""
+"""The typed tailoring history (aeroservo.design.tailoring_history): its table form, read back, and its accessors."""
 import io
 from pathlib import Path
 
@@ -7,9 +7,9 @@ import pandas as pd
 import pytest
 
 from aeroservo import Airfoil
-from aeroservo.stability import Crossing
-from aeroservo.tailoring import tailor
-from aeroservo.tailoring_history import RECORD_COLUMNS, SPEED_QUANTITIES, CycleCrossing, TailoringHistory
+from aeroservo.physics.stability import Crossing
+from aeroservo.design.tailoring import tailor
+from aeroservo.design.tailoring_history import RECORD_COLUMNS, SPEED_QUANTITIES, CycleCrossing, TailoringHistory
 from aeroservo.workflow.adapter import FLOAT_FORMAT
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from aeroservo.theodorsen import JONES_WAGNER, WagnerApproximation, section_loads, t_functions, theodorsen_function
+from aeroservo.physics.theodorsen import JONES_WAGNER, WagnerApproximation, section_loads, t_functions, theodorsen_function
 
 # Values at c = 0.6, a = -0.4 (paper/model.md §17, from Theodorsen's formulas).
 TABULATED = dict(T1=-0.072956, T2=-0.108971, T3=-0.021994, T4=-0.447295, T5=-0.609673, T7=0.013462,

@@ -1,11 +1,11 @@
-"""Tests of aeroservo.transmission_zeros: verified SISO channel zeros."""
+"""Tests of aeroservo.linalg.transmission_zeros: verified SISO channel zeros."""
 
 import numpy as np
 import pytest
 import scipy.linalg as sla
 
-import aeroservo.transmission_zeros as tz
-from aeroservo.transmission_zeros import output_zeros, siso_zeros
+import aeroservo.linalg.transmission_zeros as tz
+from aeroservo.linalg.transmission_zeros import output_zeros, siso_zeros
 from spectra import assert_same_spectrum
 
 

@@ -1,4 +1,4 @@
-"""The comparison (aeroservo.verify, pure) and the command around it (aeroservo.cli verify|accept)."""
+"""The comparison (aeroservo.tools.verify, pure) and the command around it (aeroservo.tools.cli verify|accept)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from aeroservo import cli, verify
+from aeroservo.tools import cli, verify
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
@@ -558,7 +558,7 @@ def test_prune_deletes_only_references_no_longer_declared(project, capsys):
 
 
 def test_the_command_runs_as_a_module(project):
-    result = subprocess.run([sys.executable, "-m", "aeroservo.cli", "verify"], cwd=project, capture_output=True,
+    result = subprocess.run([sys.executable, "-m", "aeroservo.tools.cli", "verify"], cwd=project, capture_output=True,
                             text=True, timeout=120, env={"PYTHONPATH": str(REPO_ROOT / "src"), "PATH": ""})
     assert result.returncode == 0, result.stdout + result.stderr
     assert "reference verification PASSED" in result.stdout

@@ -109,22 +109,22 @@ def test_src_change_reruns_exactly_the_targets_that_use_it(built_project):
     boundaries = {f"airfoil_boundaries_{name}" for name in ("paper", "heavy_wing", "seconds_weighting")}
     # the search answer's figures (workflow/rules/answer.smk) are drawn by the plots module too
     cases = {
-        "plots.py": figure_rules | {"answer_figures"},
-        "schematic.py": {"fig01", "verify_data", "report"},
-        # the one figure style: every figure (aeroservo.style)
-        "style.py": figure_rules | {"answer_figures", "fig01", "rulegraph"},
-        "aeroservo.mplstyle": figure_rules | {"answer_figures", "fig01", "rulegraph"},
-        "tailoring.py": tailoring_products,
-        # the answer's tables build candidates through aeroservo.search, which imports the claims
-        # (a module of the subpackage aeroservo.claims: its __init__ imports every one)
-        "claims/records.py": {"claims", "report", "answer_airfoil", "answer_aircraft", "answer_figures",
+        "figures/plots.py": figure_rules | {"answer_figures"},
+        "figures/schematic.py": {"fig01", "verify_data", "report"},
+        # the one figure style: every figure (aeroservo.figures.style)
+        "figures/style.py": figure_rules | {"answer_figures", "fig01", "rulegraph"},
+        "figures/aeroservo.mplstyle": figure_rules | {"answer_figures", "fig01", "rulegraph"},
+        "design/tailoring.py": tailoring_products,
+        # the answer's tables build candidates through aeroservo.paper.search, which imports the claims
+        # (a module of the subpackage aeroservo.paper.claims: its __init__ imports every one)
+        "paper/claims/records.py": {"claims", "report", "answer_airfoil", "answer_aircraft", "answer_figures",
                               "verify_data"},
-        "rulegraph.py": {"rulegraph", "report"},
+        "tools/rulegraph.py": {"rulegraph", "report"},
         # the start-up loading of the studies, which add rules, is the rule graph's code too
         "workflow/studies.py": {"rulegraph", "report"},
         # the oracle's table beside Fig. 6's open-loop curves, written by the job of Fig. 6's tables
         # (which the claims read)
-        "flutter.py": {*boundaries, *study_figures, "claims", "verify_data", "report"},
+        "physics/flutter.py": {*boundaries, *study_figures, "claims", "verify_data", "report"},
     }
     for module, expected in cases.items():
         path = project / "src" / "aeroservo" / module
@@ -142,7 +142,7 @@ AIRFOIL_JOBS = {"airfoil_tailoring", "airfoil_pole_zero", "airfoil_boundaries_pa
 
 @pytest.mark.slow
 def test_an_aircraft_only_assumption_leaves_every_airfoil_job_up_to_date(built_project):
-    """A job's parameters are what its case reads (aeroservo.cases.case_config): the aircraft's
+    """A job's parameters are what its case reads (aeroservo.pipeline.cases.case_config): the aircraft's
     body mass ratio reruns the aircraft's jobs, and no job of the airfoil's tables."""
     path = built_project / "workflow" / "config" / "config.yaml"
     config = yaml.safe_load(path.read_text())

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from aeroservo.cases import Case
+from aeroservo.pipeline.cases import Case
 from aeroservo.workflow import studies
 from aeroservo.workflow.config_checks import ConfigError, load_yaml
 

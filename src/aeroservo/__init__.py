@@ -1,14 +1,29 @@
 """aeroservo: integrated aeroservoelastic tailoring of a typical section (Zeiler & Weisshaar 1988).
 
-The public namespace is listed in ``__all__``; the submodules hold the rest:
-``theodorsen`` (aerodynamics), ``models`` (Airfoil, Aircraft), ``stability`` (boundaries,
-stability index), ``flutter`` (exact-Theodorsen oracle), ``riccati`` (checked Riccati solves),
-``cost_grid_kernel`` (batched cost grids), ``transmission_zeros`` (verified channel zeros),
-``lqr_status`` (statuses and which are usable), ``matrix_checks``, ``control`` (LQR laws on the
-models), ``sensitivity`` and ``tailoring`` (the design cycle), ``cases`` (a configuration as one
-typed case, checked once), ``products`` and ``evaluation`` (the pipeline's tables), ``plots``, ``schematic`` and
-``style`` (figures, and their one style), ``verify``, ``costs`` (a build's CPU time, estimated
-before it runs).
+The public namespace is listed in ``__all__``; the subpackages hold the rest, one per layer
+(:data:`LAYERS`, lowest first):
+
+``linalg``
+    checked Riccati solves, the batched cost-grid kernel, verified transmission zeros, matrix
+    checks and LQR statuses;
+``physics``
+    Theodorsen aerodynamics, the Airfoil and Aircraft models, stability boundaries and index,
+    and the exact-Theodorsen flutter oracle;
+``design``
+    LQR laws on the models (``control``), eigenvalue sensitivities and the tailoring procedure
+    with its settings;
+``pipeline``
+    a configuration as one typed case (``cases``), the catalogue of tables, their builders
+    (``products``), the in-process tables (``evaluation``) and the assumption sweeps;
+``paper``
+    the paper's claims checked against the tables, the reconstruction search and its answer;
+``figures``
+    the one style, the paper's plots, the aircraft schematic and the search's plots;
+``tools``
+    verify and accept, the command line, the rule graph, the report's pieces and the build's
+    cost estimate;
+``workflow``
+    the pipeline's plumbing (the adapters' helpers, the config checks, the job runner).
 
 Names and submodules are imported on first use (PEP 562), so ``import aeroservo`` costs almost
 nothing and a pipeline job loads only what it uses (a plotting job never imports scipy).
@@ -18,32 +33,31 @@ from importlib import import_module
 
 # public name -> submodule that defines it
 _EXPORTS = {
-    "Airfoil": "models",
-    "Aircraft": "models",
-    "PolynomialStateSpace": "models",
-    "stability_boundaries": "stability",
-    "stability_index": "stability",
-    "lqr_design": "control",
-    "cost_grid": "control",
-    "channel_zeros": "control",
-    "pole_zero_migration": "control",
-    "closed_loop_root_locus": "control",
-    "Case": "cases",
-    "ModelCase": "cases",
-    "tailor": "tailoring",
-    "TailoringRun": "tailoring",
-    "index_and_gradient": "sensitivity",
-    "JONES_WAGNER": "theodorsen",
-    "WagnerApproximation": "theodorsen",
-    "section_loads": "theodorsen",
-    "t_functions": "theodorsen",
-    "theodorsen_function": "theodorsen",
+    "Airfoil": "physics.models",
+    "Aircraft": "physics.models",
+    "PolynomialStateSpace": "physics.models",
+    "stability_boundaries": "physics.stability",
+    "stability_index": "physics.stability",
+    "lqr_design": "design.control",
+    "cost_grid": "design.control",
+    "channel_zeros": "design.control",
+    "pole_zero_migration": "design.control",
+    "closed_loop_root_locus": "design.control",
+    "Case": "pipeline.cases",
+    "ModelCase": "pipeline.cases",
+    "tailor": "design.tailoring",
+    "TailoringRun": "design.tailoring",
+    "index_and_gradient": "design.sensitivity",
+    "JONES_WAGNER": "physics.theodorsen",
+    "WagnerApproximation": "physics.theodorsen",
+    "section_loads": "physics.theodorsen",
+    "t_functions": "physics.theodorsen",
+    "theodorsen_function": "physics.theodorsen",
 }
-_SUBMODULES = {"answer", "cases", "catalogue", "claims", "cli", "control", "cost_grid_kernel", "costs", "evaluation",
-               "flutter", "lqr_status", "matrix_checks", "models", "plots", "products", "reporting", "riccati", "ridges",
-               "rulegraph", "schematic", "search", "search_plots", "sensitivity", "stability", "style", "supported",
-               "sweeps", "tailoring", "tailoring_history", "tailoring_settings", "theodorsen",
-               "transmission_zeros", "verify"}
+#: The subpackages, by layer, lowest first: a module imports only from its own layer and the
+#: ones before it (tests/test_package.py); ``workflow`` is the pipeline's plumbing, on top.
+LAYERS = ("linalg", "physics", "design", "pipeline", "paper", "figures", "tools", "workflow")
+_SUBMODULES = set(LAYERS)
 
 __all__ = list(_EXPORTS)
 

@@ -31,9 +31,9 @@ import numpy as np
 import scipy.linalg as sla
 
 from aeroservo import Aircraft, Airfoil
-from aeroservo.control import initial_state, output_weights, weighted_coefficients
-from aeroservo.cost_grid_kernel import cost_grid_from_coefficients
-from aeroservo.lqr_status import is_usable_lqr_status
+from aeroservo.design.control import initial_state, output_weights, weighted_coefficients
+from aeroservo.linalg.cost_grid_kernel import cost_grid_from_coefficients
+from aeroservo.linalg.lqr_status import is_usable_lqr_status
 
 # the paper's initial condition (weighting units) for the real models
 PAPER_X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}

@@ -1,5 +1,5 @@
 """Benchmark: the per-call CPU costs of the build's CPU-time estimate (config ``cost_model.per_call``,
-read by :func:`aeroservo.costs.build_cpu_estimate`).
+read by :func:`aeroservo.tools.costs.build_cpu_estimate`).
 
 Each kind of call is timed in this process (``time.process_time``, best of ``--repeat``) on the
 configuration's own models at a few grid sizes, and divided by its count; a call whose cost grows
@@ -29,11 +29,12 @@ from pathlib import Path
 
 import yaml
 
-from aeroservo import costs, products
-from aeroservo.cases import Grid, ModelCase, grid_values
-from aeroservo.control import closed_loop_root_locus, design_law
-from aeroservo.evaluation import tailoring_history
-from aeroservo.flutter import exact_flutter_table
+from aeroservo.tools import costs
+from aeroservo.pipeline import products
+from aeroservo.pipeline.cases import Grid, ModelCase, grid_values
+from aeroservo.design.control import closed_loop_root_locus, design_law
+from aeroservo.pipeline.evaluation import tailoring_history
+from aeroservo.physics.flutter import exact_flutter_table
 
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
@@ -158,7 +159,7 @@ def figure_cost(c, repeat, found):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from aeroservo.plots import cost_contour_plot
+    from aeroservo.figures.plots import cost_contour_plot
 
     case, grid = ModelCase.from_config(c, "airfoil"), Grid.from_config(c["cost_grid"]["airfoil"])
     cost = products.cost_grid_table(case, grid)
@@ -175,7 +176,7 @@ def figure_cost(c, repeat, found):
 
 def start_up_costs(found):
     """A job's Python start-up and imports, and Snakemake's own start-up (a dry run of the default target)."""
-    imports = "import snakemake.iocontainers, snakemake.logging, pandas, scipy.linalg, aeroservo.products"
+    imports = "import snakemake.iocontainers, snakemake.logging, pandas, scipy.linalg, aeroservo.pipeline.products"
     found["job"] = min(child_cpu([sys.executable, "-c", imports]) for _ in range(3))
     found["snakemake"] = min(child_cpu([sys.executable, "-m", "snakemake", "-n", "--quiet"]) for _ in range(2))
 
@@ -185,7 +186,7 @@ def search_cost(found, n=4):
     sys.path.insert(0, str(Path(__file__).parent))
     from bench_search_candidate import candidate_configs
 
-    from aeroservo import search
+    from aeroservo.paper import search
 
     configs = candidate_configs(yaml.safe_load(CONFIG.read_text()), n)
     search.claims_evaluator(configs[0][1], "full")  # warm-up
@@ -242,7 +243,7 @@ def main():
 
 def studies_of(config):
     """The shipped studies, merged onto ``config`` as common.smk merges them."""
-    from aeroservo.search import deep_merge
+    from aeroservo.paper.search import deep_merge
 
     found = []
     for path in sorted((ROOT / "workflow" / "studies").glob("*.y*ml")):

@@ -1,6 +1,6 @@
 """Benchmark: the exact-Theodorsen flutter table, the k sweep one k at a time against all k at once.
 
-:func:`aeroservo.flutter.exact_flutter_table` (Fig. 6's oracle; rule ``airfoil_boundaries_<study>``)
+:func:`aeroservo.physics.flutter.exact_flutter_table` (Fig. 6's oracle; rule ``airfoil_boundaries_<study>``)
 used to evaluate each section's k sweep one reduced frequency at a time: a scalar
 ``aerodynamic_matrix`` (with its T-functions and C(k)) and one ``eigvals`` per k, and branch
 tracking by ``linear_sum_assignment`` per k. It now builds ``A(k)`` for the whole sweep at once,
@@ -9,8 +9,8 @@ the T-functions once per section, one stacked ``eigvals``, and tracks branches o
 This script times, in one process and on the paper's configuration (``workflow/config/config.yaml``,
 Fig. 6's a_e grid and U_max, the Jones-model table as built), the table computed by
 
-* ``old``: :mod:`aeroservo.flutter` as it was at ``--old-rev`` (read with ``git show``), and
-* ``new``: the working tree's :mod:`aeroservo.flutter`,
+* ``old``: :mod:`aeroservo.physics.flutter` as it was at ``--old-rev`` (read with ``git show``), and
+* ``new``: the working tree's :mod:`aeroservo.physics.flutter`,
 
 and prints the process CPU seconds of each (the smallest of ``--repeat`` runs) and their ratio. It
 exits non-zero if the two tables differ in any bit. Run it from the repository root after a build,
@@ -30,8 +30,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from aeroservo import flutter
-from aeroservo.cases import airfoil_from_config
+from aeroservo.physics import flutter
+from aeroservo.pipeline.cases import airfoil_from_config
 
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
@@ -41,15 +41,15 @@ OLD_REV = "d2bb722"
 
 
 def old_flutter_module(rev: str):
-    """:mod:`aeroservo.flutter` as it was at git revision ``rev``, imported beside the current one."""
-    source = subprocess.run(["git", "show", f"{rev}:src/aeroservo/flutter.py"], cwd=ROOT, check=True,
+    """:mod:`aeroservo.physics.flutter` as it was at git revision ``rev``, imported beside the current one."""
+    source = subprocess.run(["git", "show", f"{rev}:src/aeroservo/physics/flutter.py"], cwd=ROOT, check=True,
                             capture_output=True, text=True).stdout
     name = f"aeroservo._flutter_{rev}"
     spec = importlib.util.spec_from_loader(name, loader=None)
     module = importlib.util.module_from_spec(spec)
     module.__package__ = "aeroservo"  # its relative imports (.theodorsen) resolve in the package
     sys.modules[name] = module  # dataclasses look their module up here
-    exec(compile(source, f"{rev}:src/aeroservo/flutter.py", "exec"), module.__dict__)
+    exec(compile(source, f"{rev}:src/aeroservo/physics/flutter.py", "exec"), module.__dict__)
     return module
 
 
@@ -79,7 +79,7 @@ def table_differences(old: pd.DataFrame, new: pd.DataFrame) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--old-rev", default=OLD_REV, help="git revision of the old aeroservo.flutter")
+    parser.add_argument("--old-rev", default=OLD_REV, help="git revision of the old aeroservo.physics.flutter")
     parser.add_argument("--jones", type=Path, default=JONES, help="the Jones model's open-loop boundaries")
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()

@@ -26,8 +26,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from aeroservo import Aircraft, Airfoil, models
-from aeroservo.control import lqr_design
+from aeroservo import Aircraft, Airfoil
+from aeroservo.physics import models
+from aeroservo.design.control import lqr_design
 
 # the paper's initial condition (weighting units)
 PAPER_X0 = {"alpha_e": 0.1745, "alpha_e_dot": -0.07635}

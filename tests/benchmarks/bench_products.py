@@ -1,7 +1,7 @@
-"""Benchmark: the CPU cost of one reconstruction candidate at each fidelity (aeroservo.products).
+"""Benchmark: the CPU cost of one reconstruction candidate at each fidelity (aeroservo.pipeline.products).
 
-One candidate = :func:`aeroservo.evaluation.claim_tables` at a fidelity followed by
-:func:`aeroservo.claims.score_claims` on the claims that fidelity decides. The configuration is
+One candidate = :func:`aeroservo.pipeline.evaluation.claim_tables` at a fidelity followed by
+:func:`aeroservo.paper.claims.score_claims` on the claims that fidelity decides. The configuration is
 ``workflow/config/config.yaml`` with every a_e, U and U_des grid coarsened to at most
 ``--points`` points (what a search screens on), and optionally a coarser cross-checking sweep
 (``stability.sweep_points``) and fewer Fig. 2 tail ratios. Run it with one BLAS thread
@@ -31,9 +31,10 @@ from pathlib import Path
 
 import yaml
 
-from aeroservo import claims, evaluation, products
-from aeroservo.cases import Case, ModelCase
-from aeroservo.control import closed_loop_boundaries
+from aeroservo.paper import claims
+from aeroservo.pipeline import evaluation, products
+from aeroservo.pipeline.cases import Case, ModelCase
+from aeroservo.design.control import closed_loop_boundaries
 
 CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
 

@@ -1,7 +1,7 @@
 """Benchmark: the CPU cost of one fully scored reconstruction candidate, as the search scores it.
 
-One candidate = :func:`aeroservo.search.claims_evaluator` at ``"full"`` on the configuration a
-search chunk job builds (:func:`aeroservo.search.candidate_config`: ``workflow/config/config.yaml``
+One candidate = :func:`aeroservo.paper.search.claims_evaluator` at ``"full"`` on the configuration a
+search chunk job builds (:func:`aeroservo.paper.search.candidate_config`: ``workflow/config/config.yaml``
 with the search's ``reconstruction_search.grids`` and the default's values). Run it with one BLAS
 thread (``OPENBLAS_NUM_THREADS=1``), as each search worker runs; ``--profile`` profiles after
 the warm-up, so without first imports. The goal (issue 16): 1,024
@@ -55,7 +55,7 @@ from pathlib import Path
 
 import yaml
 
-from aeroservo import search
+from aeroservo.paper import search
 
 CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
 

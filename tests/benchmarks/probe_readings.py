@@ -12,8 +12,8 @@ from pathlib import Path
 
 import yaml
 
-from aeroservo.cases import ModelCase
-from aeroservo.evaluation import tailoring_history
+from aeroservo.pipeline.cases import ModelCase
+from aeroservo.pipeline.evaluation import tailoring_history
 
 CONFIG = Path(__file__).resolve().parents[2] / "workflow" / "config" / "config.yaml"
 

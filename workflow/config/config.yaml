@@ -29,7 +29,7 @@ schematic:
 
 # Every choice the paper does not state, in one place. `value` is what the pipeline uses; `field`
 # says where it goes (airfoil.* and aircraft.* are model fields; each is fixed by the code,
-# aeroservo.cases.ASSUMPTION_FIELDS, and checked at start-up); the rest documents it.
+# aeroservo.pipeline.cases.ASSUMPTION_FIELDS, and checked at start-up); the rest documents it.
 assumptions:
   x_beta:
     value: -0.025
@@ -135,7 +135,7 @@ assumptions:
   envelope_from:
     value: 2.0
     alternatives: []
-    field: claims.envelope_from    # read by the Fig. 6 claim checks only (aeroservo.claims.claim_context)
+    field: claims.envelope_from    # read by the Fig. 6 claim checks only (aeroservo.paper.claims.claim_context)
     range: {min: 0.0, max: 4.0, source: "from U = 0 (every speed, the reading before issue 16) to the first objective speed of the aircraft run, 4"}
     source: "Paper: the aircraft 'must be stable up to U_des', and the tailoring keeps stability at its selected integer speeds below the objective, never below the lowest one. So Fig. 6's 'stable up to' and 'extending the envelope' are read from the lowest speed the tailoring considers (U = 2, tailoring.*.settings.speeds), not from U = 0, where fixed gains can leave a slow root unstable (paper/model.md §16.20)."
     confidence: medium
@@ -153,7 +153,7 @@ assumptions:
     confidence: low
 
 # Every set of crossings is cross-checked against the count of unstable eigenvalues on a sweep
-# of this many airspeeds (aeroservo.stability): the tables', the tailoring runs', the assumptions
+# of this many airspeeds (aeroservo.physics.stability): the tables', the tailoring runs', the assumptions
 # sweep's and the weighting study's; a search may coarsen it for screening.
 stability:
   sweep_points: 400
@@ -264,7 +264,7 @@ tailoring:
     outputs: [theta, h, alpha_e]
 
 # What a build costs, estimated at start-up before any job (a dry run too) from the grid sizes above
-# and the CPU cost of one call of each kind (aeroservo.costs.build_cpu_estimate; workflow/README.md,
+# and the CPU cost of one call of each kind (aeroservo.tools.costs.build_cpu_estimate; workflow/README.md,
 # "Speed"). Above report_above_minutes of CPU the estimate and its three largest parts are printed.
 # The costs do not change any result; measured with one BLAS thread by
 # tests/benchmarks/bench_cost_model.py, which prints these entries. Measured on a shared machine
@@ -298,7 +298,7 @@ cost_model:
 # of the unstated assumptions does the paper support? Candidates are drawn by a scrambled Sobol
 # sequence over `dimensions`, and every one is scored on every claim (no screening stage: issue 16
 # measured a rank correlation of -0.26 between the old screen score and the full one), plus a
-# second, independent Sobol sample (src/aeroservo/search.py).
+# second, independent Sobol sample (src/aeroservo/paper/search.py).
 reconstruction_search:
   seed: 1988
   candidates: 1024            # Sobol points (a power of 2), every one fully scored; the default is scored as well
@@ -306,7 +306,7 @@ reconstruction_search:
     seed: 2016
     candidates: 1024          # a power of 2, or 0 for none
   candidates_per_chunk: 16    # one job per chunk (~20 s of CPU); byte-identical for any value
-  evaluator: "aeroservo.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
+  evaluator: "aeroservo.paper.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
   discrepancy_cap: 2.0        # a claim's discrepancy counts at most this in a score; pending = the cap (= absent)
   # Grids every candidate is scored on instead of the paper's (config key path -> value). Chosen so
   # that every a_e and speed a claim names (-0.4, 0, 5.5, 6, 7 ...) stays a grid point
@@ -327,7 +327,7 @@ reconstruction_search:
     # Claims that carry no evidence, excluded from every score and kept in the summary's
     # `unscored` section: true by construction (the run stops at max_cycles) or constant over the
     # space (issue 16). Checked against the claim ids at start-up; for the project's evaluator it
-    # must be the registry's list (aeroservo.claims.Claim.no_evidence, tests/test_search.py).
+    # must be the registry's list (aeroservo.paper.claims.Claim.no_evidence, tests/test_search.py).
     unscored: [fig07_stopped_cycle_11, fig10_stopped_cycle_19, fig02_aft_lowers_divergence]
   # Fixed before any run (issue 16). Primary rule, figure-level cross-validation: for each figure,
   # the best candidate (lowest score) on the other figures' scored claims is chosen and scored on

@@ -10,7 +10,7 @@
 rule answer_airfoil:
     """Fig. 6's boundaries of the default and the best supported candidate, Fig. 7's history of each supported one."""
     input:
-        code=script_inputs("answer"),
+        code=script_inputs("paper.answer"),
         io=workflow_modules("search_io"),
         supported=SUPPORTED_REFERENCE,
         summary=SEARCH_SUMMARY_REFERENCE,
@@ -38,7 +38,7 @@ rule answer_airfoil:
 rule answer_aircraft:
     """Fig. 10's history of each supported candidate, Fig. 13's root loci of the default and the best."""
     input:
-        code=script_inputs("answer"),
+        code=script_inputs("paper.answer"),
         io=workflow_modules("search_io"),
         supported=SUPPORTED_REFERENCE,
         summary=SEARCH_SUMMARY_REFERENCE,
@@ -67,7 +67,7 @@ rule answer_figures:
     """Figs. 6, 7, 10 and 13 of the default beside the best supported candidate (the supported set in grey)."""
     input:
         **ANSWER_DATA,
-        code=script_inputs("plots", "supported"),
+        code=script_inputs("figures.plots", "paper.supported"),
         supported=SUPPORTED_REFERENCE,
         summary=SEARCH_SUMMARY_REFERENCE,
         job_script="workflow/scripts/answer_figures.py",

@@ -16,7 +16,7 @@ for _part in range(1, ASSUMPTION_VARIANT_JOBS + 1):
         name:
             f"assumption_variants_{_part}of{ASSUMPTION_VARIANT_JOBS}"
         input:
-            script_inputs("sweeps", "cases"),
+            script_inputs("pipeline.sweeps", "pipeline.cases"),
             job_script="workflow/scripts/assumption_variants.py",
         output:
             _share,
@@ -43,7 +43,7 @@ rule assumption_sweep:
     """The variants gathered into one table, and its figure (drawn here: a job of its own would spend
     most of its time starting Python and matplotlib)."""
     input:
-        script_inputs("sweeps", "plots"),
+        script_inputs("pipeline.sweeps", "figures.plots"),
         variants=variant_files(),
         job_script="workflow/scripts/assumption_sweep.py",
     output:

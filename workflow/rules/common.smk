@@ -26,14 +26,14 @@ from aeroservo.workflow import job as _job  # noqa: E402
 JOB = _job.JOB  # the shell command of every rule that runs an adapter script
 
 
-from aeroservo.cases import case_config  # noqa: E402
-from aeroservo.search import (
+from aeroservo.pipeline.cases import case_config  # noqa: E402
+from aeroservo.paper.search import (
     deep_merge,
 )  # noqa: E402 - one definition, shared with the search
-from aeroservo.catalogue import COST_GRID_FIGURES  # noqa: E402
-from aeroservo.claims import claim_context  # noqa: E402
-from aeroservo.catalogue import udes_label  # noqa: E402
-from aeroservo.costs import build_cpu_estimate  # noqa: E402
+from aeroservo.pipeline.catalogue import COST_GRID_FIGURES  # noqa: E402
+from aeroservo.paper.claims import claim_context  # noqa: E402
+from aeroservo.pipeline.catalogue import udes_label  # noqa: E402
+from aeroservo.tools.costs import build_cpu_estimate  # noqa: E402
 from aeroservo.workflow.sources import DATA_FILES, sibling_imports  # noqa: E402
 from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)
 from aeroservo.workflow.config_checks import ConfigError, load_yaml  # noqa: E402
@@ -168,7 +168,7 @@ def cfg(*keys):
 
 
 def case_entry(config, kind, parts=()):
-    """What the ``kind`` model's case with ``parts`` reads of ``config`` (aeroservo.cases.case_config),
+    """What the ``kind`` model's case with ``parts`` reads of ``config`` (aeroservo.pipeline.cases.case_config),
     as a job's ``ModelCase.from_config(**params.case)`` takes it."""
     return {
         "config": case_config(config, kind, parts),
@@ -206,16 +206,18 @@ def study_title(text):
 def _imports(source_name):
     """The file of the module ``source_name`` of aeroservo and the sibling modules it imports.
 
-    A name is dotted below aeroservo: ``stability`` is ``stability.py``, a subpackage ``claims`` its
-    ``claims/__init__.py`` and ``claims.records`` its module ``claims/records.py``; the imports are
-    named the same way (aeroservo.workflow.sources.sibling_imports).
+    A name is dotted below aeroservo: ``physics.stability`` is ``physics/stability.py``, a
+    subpackage ``paper.claims`` its ``paper/claims/__init__.py``, a name its ``__init__`` defines
+    that file; the imports are named the same way (aeroservo.workflow.sources.sibling_imports).
     Cached: every rule asks for its modules.
     """
     path = SRC_PACKAGE.joinpath(*source_name.split("."))
     if path.is_dir():
         path, package = path / "__init__.py", source_name
-    else:
+    elif path.with_suffix(".py").is_file():
         path, package = path.with_suffix(".py"), source_name.rpartition(".")[0]
+    else:  # a name its package's __init__ defines (``from . import freeze_heap``)
+        return _imports(source_name.rpartition(".")[0])
     return path, sibling_imports(path.read_text(), package)
 
 
@@ -314,7 +316,7 @@ def study_figures(root):
 
 # Snakemake's own report (`snakemake --report report.zip`): every figure PNG is marked with
 # report(), captioned by a file rule report_captions writes from paper/figures.yaml.
-from aeroservo.reporting import figure_label  # noqa: E402
+from aeroservo.tools.reporting import figure_label  # noqa: E402
 
 CAPTION_DIR = "results/report/captions"
 
@@ -455,7 +457,7 @@ def figure_path_priority(root):
     return PRIORITY_FIGURE_PATH if root == PAPER_ROOT else 0
 
 
-# The start-up CPU-time estimate (aeroservo.costs; workflow/README.md, "Speed"). Snakemake knows
+# The start-up CPU-time estimate (aeroservo.tools.costs; workflow/README.md, "Speed"). Snakemake knows
 # a run's targets only after reading the Snakefile, so they are read from its command line.
 # Modes that run no job print no estimate.
 NO_JOB_MODES = (

@@ -11,7 +11,7 @@ wildcard_constraints:
 rule cost_grid_chunk:
     """One chunk of shear-centre rows of a cost grid; chunks run as separate jobs."""
     input:
-        script_inputs("products"),
+        script_inputs("pipeline.products"),
         job_script="workflow/scripts/cost_grid_chunk.py",
     output:
         "{root}/chunks/{fig}_cost_chunk{chunk}of{n}.csv",
@@ -38,7 +38,7 @@ rule cost_grid:
     job (a chunk job would spend most of its time starting Python), with the model's open-loop
     boundaries."""
     input:
-        script_inputs("products"),
+        script_inputs("pipeline.products"),
         chunks=cost_grid_chunks,
         job_script="workflow/scripts/cost_grid_gather.py",
     output:
@@ -64,7 +64,7 @@ rule cost_grid:
 
 rule aircraft_pole_zero:
     input:
-        script_inputs("products"),
+        script_inputs("pipeline.products"),
         job_script="workflow/scripts/pole_zero.py",
     output:
         "{root}/data/fig04_poles_zeros.csv",
@@ -87,7 +87,7 @@ rule aircraft_pole_zero:
 
 rule airfoil_pole_zero:
     input:
-        script_inputs("products"),
+        script_inputs("pipeline.products"),
         history="{root}/data/fig07_airfoil_history.csv",
         job_script="workflow/scripts/pole_zero.py",
     output:
@@ -111,7 +111,7 @@ rule airfoil_pole_zero:
 
 rule lqr_weighting_study:
     input:
-        script_inputs("sweeps", "cases"),
+        script_inputs("pipeline.sweeps", "pipeline.cases"),
         job_script="workflow/scripts/lqr_weighting_study.py",
     output:
         "{root}/data/lqr_weighting_study.csv",

@@ -1,4 +1,4 @@
-# Figure rendering: data files in, PNG and PDF out (plotting functions from src/aeroservo/plots.py).
+# Figure rendering: data files in, PNG and PDF out (plotting functions from src/aeroservo/figures/plots.py).
 # Fig. 1 is a rule of its own (it computes its geometry); every other figure of a study is drawn by
 # one job per study, `figures_<study>` (`figures_paper` for the paper), in one process: a job per
 # figure spent most of its time starting Python, pandas and matplotlib (README, "Speed").
@@ -7,7 +7,7 @@
 
 rule fig01:
     input:
-        script_inputs("schematic", "cases"),
+        script_inputs("figures.schematic", "pipeline.cases"),
         job_script="workflow/scripts/fig01_schematic.py",
     output:
         png=in_report(figure("fig01")["png"]),
@@ -162,7 +162,7 @@ for _root, _study in STUDIES.items():
         name:
             f"figures_{_study['name']}"
         input:
-            script_inputs("plots"),
+            script_inputs("figures.plots"),
             sorted({path for job in _drawn.values() for path in job["data"].values()}),
             job_script="workflow/scripts/figures.py",
         output:

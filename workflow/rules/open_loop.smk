@@ -5,7 +5,7 @@
 
 rule aircraft_open_loop_boundaries:
     input:
-        script_inputs("products"),
+        script_inputs("pipeline.products"),
         job_script="workflow/scripts/open_loop_boundaries.py",
     output:
         crossings="{root}/data/fig02_crossings.csv",
@@ -42,7 +42,7 @@ for _root, _study in STUDIES.items():
         name:
             f"airfoil_boundaries_{_study['name']}"
         input:
-            script_inputs("products", "flutter", "cases"),
+            script_inputs("pipeline.products", "physics.flutter", "pipeline.cases"),
             job_script="workflow/scripts/airfoil_boundaries.py",
         output:
             open_crossings=f"{_root}/data/fig06_open_loop_crossings.csv",

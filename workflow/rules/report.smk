@@ -8,7 +8,7 @@ report: "../report/workflow.rst"
 
 
 from aeroservo.workflow.adapter import git_state  # noqa: E402
-from aeroservo.claims import source_tables as claim_source_tables  # noqa: E402
+from aeroservo.paper.claims import source_tables as claim_source_tables  # noqa: E402
 
 # The claims' tables by id, and their files. A claim whose table the DAG does not make (yet) is
 # reported as pending, not waited for.
@@ -30,7 +30,7 @@ REPORT_STUDIES = report_studies()
 
 rule claims:
     input:
-        script_inputs("claims"),
+        script_inputs("paper.claims"),
         table="paper/claims.csv",
         recorded="paper/claims_recorded.csv",
         data=list(CLAIM_TABLES.values()),
@@ -57,7 +57,7 @@ rule claims:
 rule rulegraph:
     """The pipeline's rule graph, drawn for the report (no Graphviz needed)."""
     input:
-        script_inputs("rulegraph"),
+        script_inputs("tools.rulegraph"),
         # the rules' code: the rule files, and the module that reads the studies (which add rules)
         workflow_modules("studies"),
         "Snakefile",
@@ -112,7 +112,7 @@ rule report:
         lock="environment.lock",
         images=REPORT_FIGURES,
         # the contents and the Studies section's figure copies
-        reporting=src("reporting"),
+        reporting=src("tools.reporting"),
         # the Studies section: every study's file and figures (a new study reruns the report)
         studies=[study["file"] for study in REPORT_STUDIES],
         study_images=[path for study in REPORT_STUDIES for path in study["figures"]],
@@ -147,7 +147,7 @@ rule report:
 rule report_captions:
     """The caption of every figure file in Snakemake's own report, from paper/figures.yaml."""
     input:
-        script_inputs("reporting"),
+        script_inputs("tools.reporting"),
         figures="paper/figures.yaml",
         job_script="workflow/scripts/report_captions.py",
     output:

@@ -116,7 +116,7 @@ rule search_outputs:
 rule search_supported:
     """The supported set: the candidates the evidence cannot tell apart from the best (paper/model.md §20)."""
     input:
-        code=script_inputs("supported"),
+        code=script_inputs("paper.supported"),
         io=workflow_modules("search_io"),
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
@@ -141,7 +141,7 @@ rule search_supported:
 rule search_figures:
     """Claims x best candidates, score against each dimension, the never-reproduced claims."""
     input:
-        code=script_inputs("search_plots"),
+        code=script_inputs("figures.search_plots"),
         candidates=f"{SEARCH}/candidates.csv",
         summary=f"{SEARCH}/summary.csv",
         job_script="workflow/scripts/search_figures.py",

@@ -1,6 +1,6 @@
 # Helpers of the reconstruction search's rules (workflow/rules/search.smk): its configuration
 # checked at start-up, the configuration each job reads, and the chunk files of each stage.
-from aeroservo.search import (
+from aeroservo.paper.search import (
     STAGES,
     evaluator_claim_ids,
     n_chunks,

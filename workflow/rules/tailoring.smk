@@ -6,7 +6,7 @@
 rule airfoil_tailoring:
     """The airfoil's run (Fig. 7) and the root loci of its initial and final designs (Fig. 9)."""
     input:
-        script_inputs("evaluation", "products"),
+        script_inputs("pipeline.evaluation", "pipeline.products"),
         job_script="workflow/scripts/tailoring_run.py",
     output:
         history="{root}/data/fig07_airfoil_history.csv",
@@ -32,7 +32,7 @@ rule aircraft_tailoring:
     """The aircraft's run (Figs. 10, 11), the poles and zeros of its final structure (Fig. 12)
     and the root loci of its initial and final designs (Fig. 13)."""
     input:
-        script_inputs("evaluation", "products"),
+        script_inputs("pipeline.evaluation", "pipeline.products"),
         job_script="workflow/scripts/tailoring_run.py",
     output:
         history="{root}/data/fig10_aircraft_history.csv",

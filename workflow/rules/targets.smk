@@ -4,11 +4,11 @@ FIGURES = [f"fig{n:02d}" for n in range(1, 14)]
 CLOSED_LOOP_UDES = closed_loop_udes(PAPER_ROOT)
 
 # Every table the DAG writes (a file under <root>/data/, adapter.data_path) is a record of
-# aeroservo.catalogue: the paper's tree writes all of them, a study those of its figures, the tables
+# aeroservo.pipeline.catalogue: the paper's tree writes all of them, a study those of its figures, the tables
 # they are computed from and the others their jobs write (study_tables). A new table is a record
 # there, and is then accepted deliberately (README, "Verify a rebuild"). The claims registry checks
 # its sources against the same list.
-from aeroservo.catalogue import study_tables  # noqa: E402
+from aeroservo.pipeline.catalogue import study_tables  # noqa: E402
 
 
 def study_data(root):
@@ -24,9 +24,9 @@ def study_data(root):
 
 # The search's answer in the default build (workflow/rules/answer.smk): the default beside the best
 # supported reconstruction, rebuilt on the paper's grids from the committed supported set. Its table
-# ids are aeroservo.answer.ANSWER_TABLES (the search's own modules are
+# ids are aeroservo.paper.answer.ANSWER_TABLES (the search's own modules are
 # left alone: editing them would invalidate the search's finished chunks).
-from aeroservo.answer import (
+from aeroservo.paper.answer import (
     ANSWER_TABLES,
     RUN_TABLES as ANSWER_RUN_TABLES,
 )  # noqa: E402

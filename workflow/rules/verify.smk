@@ -1,6 +1,6 @@
 # Verification of a rebuild against the committed references (results/reference/): every declared
 # data CSV (DATA_TARGETS), column by column, within results/reference/tolerances.csv. Both rules
-# run the one command, `aeroservo verify` (src/aeroservo/cli.py), through workflow/scripts/verify_run.py.
+# run the one command, `aeroservo verify` (src/aeroservo/tools/cli.py), through workflow/scripts/verify_run.py.
 #
 #   verify_data  part of the default build; never fails: writes the report for the reproduction
 #                report, the declared list that a hand-run `aeroservo verify|accept` reads, and the
@@ -57,7 +57,7 @@ localrules:
 
 rule verify_data:
     input:
-        src("cli"),
+        src("tools.cli"),
         workflow_modules("job", "verify_run"),
         REFERENCE_DATA,
         # tolerances.csv when it exists: without it the job still runs and says so
@@ -89,7 +89,7 @@ rule verify_data:
 rule verify:
     """Target: compare the data on disk now with the references; the run fails unless every row passed."""
     input:
-        src("cli"),
+        src("tools.cli"),
         workflow_modules("job", "verify_run"),
         REFERENCE_DATA,
         # tolerances.csv when it exists: without it the job still runs and says so
@@ -116,7 +116,7 @@ rule verify_search:
     they are on disk now (no output and no benchmark, so it always runs; see rule verify).
     """
     input:
-        script_inputs("verify", "cli"),
+        script_inputs("tools.verify", "tools.cli"),
         rebuilt=["results/search/summary.csv", "results/search/supported.csv"],
         reference=[
             "results/reference/search/summary.csv",

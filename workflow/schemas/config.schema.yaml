@@ -36,7 +36,7 @@ definitions:
     properties:
       design0:
         type: object
-        description: ranges are the model's (aeroservo.models.design_ranges), checked at start-up by validate_settings
+        description: ranges are the model's (aeroservo.physics.models.design_ranges), checked at start-up by validate_settings
         additionalProperties: false
         properties:
           a_e: {type: number}
@@ -46,7 +46,7 @@ definitions:
       tail_ratio: {type: number, minimum: 0, maximum: 3.5}
       settings:
         type: object
-        description: validated in full by aeroservo.tailoring.validate_settings at start-up
+        description: validated in full by aeroservo.design.tailoring.validate_settings at start-up
         additionalProperties: false
         required: [speeds, parameters, bounds, move_limits, max_cycles]
         properties:
@@ -331,7 +331,7 @@ properties:
           outputs: {$ref: "#/definitions/outputs"}
   cost_model:
     description: >
-      the start-up CPU-time estimate (aeroservo.costs.build_cpu_estimate): reported above
+      the start-up CPU-time estimate (aeroservo.tools.costs.build_cpu_estimate): reported above
       report_above_minutes; per_call holds the measured CPU cost of one call of each kind and its source
     type: object
     additionalProperties: false
@@ -347,7 +347,7 @@ properties:
           job: {$ref: "#/definitions/call_cost", description: "a job's start-up: Python, Snakemake's preamble, pandas and scipy, and Snakemake's scheduling of it"}
           figure: {$ref: "#/definitions/call_cost", description: "one figure drawn and saved as PNG and PDF"}
           reporting: {$ref: "#/definitions/call_cost", description: "the work of the claims, verify_data, rulegraph and report jobs together, beyond their start-up"}
-          boundaries_airfoil: {$ref: "#/definitions/call_cost", description: "one airfoil stability-boundary call (aeroservo.stability.stability_boundaries), its sweep aside"}
+          boundaries_airfoil: {$ref: "#/definitions/call_cost", description: "one airfoil stability-boundary call (aeroservo.physics.stability.stability_boundaries), its sweep aside"}
           boundaries_airfoil_sweep_point: {$ref: "#/definitions/call_cost", description: "one point of an airfoil call's cross-checking sweep (stability.sweep_points)"}
           boundaries_aircraft: {$ref: "#/definitions/call_cost", description: "one aircraft stability-boundary call, its sweep aside"}
           boundaries_aircraft_sweep_point: {$ref: "#/definitions/call_cost", description: "one point of an aircraft call's cross-checking sweep"}

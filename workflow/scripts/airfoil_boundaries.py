@@ -8,9 +8,9 @@ file), so its numbers are those a job of its own would compute from them.
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import Grid, ModelCase
-from aeroservo.flutter import exact_flutter_table
-from aeroservo.products import closed_loop_tables, open_loop_tables
+from aeroservo.pipeline.cases import Grid, ModelCase
+from aeroservo.physics.flutter import exact_flutter_table
+from aeroservo.pipeline.products import closed_loop_tables, open_loop_tables
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

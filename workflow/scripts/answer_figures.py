@@ -1,9 +1,9 @@
-"""Adapter: the answer figures, the default beside the best supported candidate (aeroservo.plots.answer_*)."""
+"""Adapter: the answer figures, the default beside the best supported candidate (aeroservo.figures.plots.answer_*)."""
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.supported import answer_labels
-from aeroservo.plots import answer_envelope_plot, answer_history_plot, answer_root_locus_plot
+from aeroservo.paper.supported import answer_labels
+from aeroservo.figures.plots import answer_envelope_plot, answer_history_plot, answer_root_locus_plot
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

@@ -1,12 +1,12 @@
 """Adapter: one tailoring run's answer tables, the default beside the best supported candidate
-(aeroservo.answer): the airfoil's Figs. 6 and 7, the aircraft's Figs. 10 and 13."""
+(aeroservo.paper.answer): the airfoil's Figs. 6 and 7, the aircraft's Figs. 10 and 13."""
 import pandas as pd
 
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
-from aeroservo.answer import ANSWER_TABLES, RUN_TABLES, aircraft_answer, airfoil_answer, answer_configs
-from aeroservo.cases import Case
-from aeroservo.supported import check_supported, compared_ids
+from aeroservo.paper.answer import ANSWER_TABLES, RUN_TABLES, aircraft_answer, airfoil_answer, answer_configs
+from aeroservo.pipeline.cases import Case
+from aeroservo.paper.supported import check_supported, compared_ids
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

@@ -3,8 +3,8 @@ the sweep's figure from the table as written (how far each assumption moves each
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.plots import assumption_sweep_plot
-from aeroservo.sweeps import sweep_table
+from aeroservo.figures.plots import assumption_sweep_plot
+from aeroservo.pipeline.sweeps import sweep_table
 
 adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 out = snakemake.output  # noqa: F821

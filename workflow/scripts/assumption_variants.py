@@ -3,7 +3,7 @@
 every variant by its output file, ``params.config`` the sections of the configuration they change one
 value of).
 
-The share's variants run in this one process (aeroservo.sweeps.sweep_key_results): a part of the key
+The share's variants run in this one process (aeroservo.pipeline.sweeps.sweep_key_results): a part of the key
 results whose restricted case an earlier variant of the share had (the airfoil's parts under an
 aircraft-only assumption, say) is taken from it, so a variant's numbers are those its own job would
 compute. Each file is written as soon as it is done.
@@ -11,9 +11,9 @@ compute. Each file is written as soon as it is done.
 import copy
 
 from aeroservo.workflow import adapter
-from aeroservo.search import deep_merge
-from aeroservo.cases import MODEL_KINDS, ModelCase, grid_values
-from aeroservo.sweeps import KeyResultSettings, sweep_key_results
+from aeroservo.paper.search import deep_merge
+from aeroservo.pipeline.cases import MODEL_KINDS, ModelCase, grid_values
+from aeroservo.pipeline.sweeps import KeyResultSettings, sweep_key_results
 
 
 def variant_cases(config, variants):

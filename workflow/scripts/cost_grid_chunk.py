@@ -2,8 +2,8 @@
 import numpy as np
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import Grid, ModelCase
-from aeroservo.products import cost_grid_table
+from aeroservo.pipeline.cases import Grid, ModelCase
+from aeroservo.pipeline.products import cost_grid_table
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

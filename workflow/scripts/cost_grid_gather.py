@@ -3,8 +3,8 @@ solved here, with the model's open-loop boundaries."""
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import Grid, ModelCase
-from aeroservo.products import cost_grid_table, open_loop_summary
+from aeroservo.pipeline.cases import Grid, ModelCase
+from aeroservo.pipeline.products import cost_grid_table, open_loop_summary
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

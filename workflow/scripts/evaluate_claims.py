@@ -1,9 +1,9 @@
-"""Adapter: the paper's claims (paper/claims.csv) with the project's values and verdicts (aeroservo.claims)
+"""Adapter: the paper's claims (paper/claims.csv) with the project's values and verdicts (aeroservo.paper.claims)
 beside what was recorded when each gap was explained (paper/claims_recorded.csv)."""
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.claims import evaluate_claims
+from aeroservo.paper.claims import evaluate_claims
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 inp = snakemake.input  # noqa: F821

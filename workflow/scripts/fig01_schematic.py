@@ -1,7 +1,7 @@
 """Adapter: Fig. 1, the aircraft model drawn from its own geometry, and the geometry it drew."""
 from aeroservo.workflow import adapter
-from aeroservo.cases import ModelCase
-from aeroservo.schematic import aircraft_schematic_plot, schematic_geometry
+from aeroservo.pipeline.cases import ModelCase
+from aeroservo.figures.schematic import aircraft_schematic_plot, schematic_geometry
 
 adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

@@ -2,14 +2,14 @@
 
 ``snakemake.params.figures`` maps each figure to its drawing function below (FIGURES_DRAWN in
 workflow/rules/figures.smk), its data files, its params and its PNG/PDF paths; each drawing
-function reads the data and calls one plotting function of ``aeroservo.plots``.
+function reads the data and calls one plotting function of ``aeroservo.figures.plots``.
 """
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.plots import (boundaries_plot, cost_contour_plot, envelope_plot, pole_zero_plot, root_locus_plot,
+from aeroservo.figures.plots import (boundaries_plot, cost_contour_plot, envelope_plot, pole_zero_plot, root_locus_plot,
                              sensitivity_history_plot, tailoring_history_plot)
-from aeroservo.tailoring_history import TailoringHistory
+from aeroservo.design.tailoring_history import TailoringHistory
 
 
 def open_loop_aircraft(data, p):

@@ -1,7 +1,7 @@
 """Adapter: which LQR weighting convention reproduces the paper's statements (evidence table)."""
 from aeroservo.workflow import adapter
-from aeroservo.cases import ModelCase, grid_values
-from aeroservo.sweeps import weighting_study
+from aeroservo.pipeline.cases import ModelCase, grid_values
+from aeroservo.pipeline.sweeps import weighting_study
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

@@ -1,7 +1,7 @@
 """Adapter: open-loop stability boundaries over a_e (and tail size for the aircraft)."""
 from aeroservo.workflow import adapter
-from aeroservo.cases import Grid, ModelCase
-from aeroservo.products import open_loop_tables
+from aeroservo.pipeline.cases import Grid, ModelCase
+from aeroservo.pipeline.products import open_loop_tables
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

@@ -2,8 +2,8 @@
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.cases import Grid, ModelCase
-from aeroservo.products import pole_zero_table
+from aeroservo.pipeline.cases import Grid, ModelCase
+from aeroservo.pipeline.products import pole_zero_table
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

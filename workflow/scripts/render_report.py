@@ -21,7 +21,7 @@ from nbconvert import HTMLExporter
 from traitlets.config import Config
 
 from aeroservo.workflow import adapter
-from aeroservo.reporting import CONTENTS_PLACEHOLDER, table_of_contents
+from aeroservo.tools.reporting import CONTENTS_PLACEHOLDER, table_of_contents
 
 
 def with_parameters(notebook, parameters: dict, where: str):
@@ -40,7 +40,7 @@ def render_html(notebook_path, parameters: dict, template, cwd=".") -> str:
     ``cwd``) and return its HTML page, exported with the nbconvert ``template`` (its index.html.j2).
 
     Deterministic: the same inputs give the same bytes. A page that carries the contents
-    placeholder (``aeroservo.reporting.CONTENTS_PLACEHOLDER``) gets its table of contents there,
+    placeholder (``aeroservo.tools.reporting.CONTENTS_PLACEHOLDER``) gets its table of contents there,
     read from the exported page's own headings, so every link names an id the page has.
     """
     notebook = with_parameters(jupytext.read(notebook_path), parameters, str(notebook_path))

@@ -1,12 +1,12 @@
 """Adapter: the caption of every figure file in Snakemake's own report, from paper/figures.yaml.
 
 ``snakemake --report report.zip`` reads them (the figures are marked with ``report()`` by
-``in_report`` in workflow/rules/common.smk); the text is ``aeroservo.reporting.figure_caption_rst``.
+``in_report`` in workflow/rules/common.smk); the text is ``aeroservo.tools.reporting.figure_caption_rst``.
 """
 import yaml
 
 from aeroservo.workflow import adapter
-from aeroservo.reporting import figure_caption_rst
+from aeroservo.tools.reporting import figure_caption_rst
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 with open(snakemake.input.figures, encoding="utf-8") as handle:  # noqa: F821

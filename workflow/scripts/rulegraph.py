@@ -5,7 +5,7 @@ import sys
 import pandas as pd
 
 from aeroservo.workflow import adapter
-from aeroservo.rulegraph import edges_from_dot, rule_graph_plot
+from aeroservo.tools.rulegraph import edges_from_dot, rule_graph_plot
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 # the graph of every rule the default target needs, whatever is built already (--forceall);

@@ -1,7 +1,7 @@
 """Adapter: the candidates one stage of the reconstruction search evaluates."""
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
-from aeroservo.search import stage_candidates
+from aeroservo.paper.search import stage_candidates
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 config = snakemake.params.config  # noqa: F821

@@ -1,7 +1,7 @@
 """Adapter: the claims of one chunk of a stage's candidates."""
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
-from aeroservo.search import STAGE_FIDELITY, chunk_rows, evaluate_candidates, resolve_evaluator
+from aeroservo.paper.search import STAGE_FIDELITY, chunk_rows, evaluate_candidates, resolve_evaluator
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 config = snakemake.params.config  # noqa: F821

@@ -3,7 +3,7 @@ import pandas as pd
 
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
-from aeroservo.search_plots import search_claims_plot, search_never_reproduced_plot, search_score_by_dimension_plot
+from aeroservo.figures.search_plots import search_claims_plot, search_never_reproduced_plot, search_score_by_dimension_plot
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 config = snakemake.params.config  # noqa: F821

@@ -1,7 +1,7 @@
 """Adapter: the search's candidates.csv and summary.csv."""
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
-from aeroservo.search import STAGES, search_outputs
+from aeroservo.paper.search import STAGES, search_outputs
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 config = snakemake.params.config  # noqa: F821

@@ -1,9 +1,9 @@
-"""Adapter: the search's supported set, supported.csv (aeroservo.supported.supported_set)."""
+"""Adapter: the search's supported set, supported.csv (aeroservo.paper.supported.supported_set)."""
 import pandas as pd
 
 from aeroservo.workflow import adapter
 from aeroservo.workflow import search_io
-from aeroservo.supported import check_against_summary, supported_set
+from aeroservo.paper.supported import check_against_summary, supported_set
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 config = snakemake.params.config  # noqa: F821

@@ -5,8 +5,8 @@ import sys
 from pathlib import Path
 
 from aeroservo.workflow import adapter
-from aeroservo import verify
-from aeroservo.cli import format_report, read_table, read_tolerances
+from aeroservo.tools import verify
+from aeroservo.tools.cli import format_report, read_table, read_tolerances
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 inp = snakemake.input  # noqa: F821

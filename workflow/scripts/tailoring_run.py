@@ -6,10 +6,10 @@ Those tables are computed from the history as written (read back from its file),
 numbers a job of their own would compute from it.
 """
 from aeroservo.workflow import adapter
-from aeroservo.cases import Grid, ModelCase, grid_values
-from aeroservo.evaluation import tailoring_history
-from aeroservo.products import pole_zero_table, root_locus_table
-from aeroservo.tailoring_history import TailoringHistory
+from aeroservo.pipeline.cases import Grid, ModelCase, grid_values
+from aeroservo.pipeline.evaluation import tailoring_history
+from aeroservo.pipeline.products import pole_zero_table, root_locus_table
+from aeroservo.design.tailoring_history import TailoringHistory
 
 log = adapter.start(snakemake)  # noqa: F821 - provided by Snakemake
 p = snakemake.params  # noqa: F821

@@ -22,7 +22,7 @@ FLOAT_FORMAT = "%.15g"
 
 
 def data_path(root, table_id: str) -> str:
-    """The file of data table ``table_id`` (``aeroservo.catalogue.TABLE_IDS``) in the output tree
+    """The file of data table ``table_id`` (``aeroservo.pipeline.catalogue.TABLE_IDS``) in the output tree
     ``root`` (``results`` or ``results/studies/<name>``; ``"{root}"`` gives a rule pattern): the
     one place a table id becomes a file name, ``<root>/data/<id>.csv``."""
     return f"{root}/data/{table_id}.csv"
@@ -81,7 +81,7 @@ def write_csv_read_back(frame, path, **read_csv):
 
 def write_boundaries(log, crossings, boundaries, crossings_path, boundaries_path, what="") -> None:
     """Write a boundaries table and its crossings, warning of cases whose crossings disagree with
-    the unstable-count sweep (:func:`aeroservo.stability.boundaries_table`)."""
+    the unstable-count sweep (:func:`aeroservo.physics.stability.boundaries_table`)."""
     bad = boundaries[~boundaries["consistent"]]
     if len(bad):
         log.warning("%s%d cases whose crossings disagree with the unstable-count sweep:\n%s", what, len(bad), bad)
@@ -105,10 +105,10 @@ def copy_file(source, path) -> None:
 
 def save_figure(fig, png, pdf, dpi: int = 150) -> None:
     """Save a Figure as PNG and PDF without timestamps, so rebuilds are byte-identical, with the
-    save-time settings of the figure style (:data:`aeroservo.style.SAVE_RC`)."""
+    save-time settings of the figure style (:data:`aeroservo.figures.style.SAVE_RC`)."""
     import matplotlib
 
-    from aeroservo.style import SAVE_RC
+    from aeroservo.figures.style import SAVE_RC
 
     with matplotlib.rc_context(SAVE_RC):
         _replace_atomically(png, lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None}))

@@ -11,7 +11,7 @@ No science here; used by the Snakefile and workflow/rules/common.smk. What is ch
   has moved (keyword ``x-moved-to``: ``control.R`` is the assumption ``control_effort_scale``,
   and the message names it) and no more cost-grid chunks than shear-centre rows;
 - distinct design speeds (the schema makes ``closed_loop.U_des`` unique) never share a file: their
-  label (:func:`aeroservo.catalogue.udes_label`) is the value exactly;
+  label (:func:`aeroservo.pipeline.catalogue.udes_label`) is the value exactly;
 - the reconstruction search's grid overrides (:func:`grid_override_errors`), applied
   to the config as a candidate's are, must leave a configuration that passes the same checks.
 """
@@ -200,11 +200,11 @@ def grid_override_errors(config, schema) -> list:
     dotted key path) make an invalid configuration, as lines naming the key; empty if they are valid.
 
     The overrides are applied to ``config`` as the search applies them to a candidate
-    (:func:`aeroservo.search.candidate_config`) and the result goes through :func:`config_errors`,
+    (:func:`aeroservo.paper.search.candidate_config`) and the result goes through :func:`config_errors`,
     so ``cost_grid.airfoil.a_e.num: 1`` or ``closed_loop.U_des: [6.0, 6.0]`` there is rejected as
     it is in the config itself. ``config`` must be valid already (the lines name the overrides).
     """
-    from aeroservo.search import deep_merge, nested
+    from aeroservo.paper.search import deep_merge, nested
 
     overrides = (config.get("reconstruction_search") or {}).get("grids") or {}
     inside = sorted(f"{k!r} is inside {o!r}" for k in overrides for o in overrides if k.startswith(f"{o}."))

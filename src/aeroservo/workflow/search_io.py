@@ -1,7 +1,7 @@
 """Reading the search's tables back (choice cells are JSON text, never numbers)."""
 import pandas as pd
 
-from aeroservo.search import parse_dimensions
+from aeroservo.paper.search import parse_dimensions
 
 
 def dimensions(config):

@@ -11,11 +11,11 @@ import re
 
 #: The package's data files, by the module that reads them: inputs of every rule whose code
 #: imports that module, as its source is (tests/test_package.py: every data file is listed).
-DATA_FILES = {"style": ("aeroservo.mplstyle",)}
+DATA_FILES = {"figures.style": ("figures/aeroservo.mplstyle",)}
 
 # `from . import a, b`, `from .x import y`, `from ..x import y` (in a subpackage), `from aeroservo.x
 # import y` (parenthesised names too), at any indentation (a function's lazy import counts)
-_IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.+|aeroservo\.)(\w*)[\w.]*[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
+_IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.+|aeroservo\.)([\w.]*)[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
 
 
 def _names(listed: str) -> set:
@@ -35,16 +35,17 @@ def sibling_imports(text: str, package: str = "") -> set:
     text : str
         A module's source.
     package : str, optional
-        The subpackage of ``aeroservo`` the module is in, as in ``aeroservo.<package>`` (``"claims"``
-        for ``claims/__init__.py`` and ``claims/records.py``); empty for a module of ``aeroservo``
-        itself. Relative imports are resolved from it.
+        The subpackage of ``aeroservo`` the module is in, dotted below ``aeroservo``
+        (``"paper.claims"`` for ``paper/claims/__init__.py`` and ``paper/claims/records.py``);
+        empty for a module of ``aeroservo`` itself. Relative imports are resolved from it.
 
     Returns
     -------
     set of str
-        Module names, as in ``aeroservo.<name>``: ``from . import x`` gives ``x`` (in ``claims``:
-        ``claims.x``), ``from .x.y import z`` and ``from aeroservo.x.y import z`` give ``x`` (in
-        ``claims``, ``from .x import z`` gives ``claims.x`` and ``from ..x import z`` gives ``x``).
+        Dotted names below ``aeroservo``, of a module or of a name a package's ``__init__``
+        defines: in ``design``, ``from .control import x`` gives ``design.control``, ``from
+        ..physics.models import x`` and ``from aeroservo.physics.models import x`` give
+        ``physics.models``, and ``from . import sensitivity`` gives ``design.sensitivity``.
     """
     found = set()
     for prefix, module, listed in _IMPORT.findall(text):

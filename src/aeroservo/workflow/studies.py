@@ -19,8 +19,8 @@ import re
 from collections.abc import Mapping
 from pathlib import Path
 
-from ..cases import Case
-from ..search import deep_merge
+from ..pipeline.cases import Case
+from ..paper.search import deep_merge
 from .config_checks import ConfigError, check_config, load_yaml
 
 __all__ = ["PAPER_ROOT", "STUDY_NAME", "LOOP_RULE_PREFIXES", "FORBIDDEN_OVERRIDES", "VARIANT_SECTIONS",
@@ -43,13 +43,13 @@ FORBIDDEN_OVERRIDES = {
     "build reads from workflow/config/config.yaml alone, so the study's value would be ignored; "
     "remove it",
 }
-#: What the assumption variants' key results read (aeroservo.sweeps.key_results: both models'
+#: What the assumption variants' key results read (aeroservo.pipeline.sweeps.key_results: both models'
 #: cases and the weighting study's envelope settings): the sections a variant job gets.
 VARIANT_SECTIONS = ("airfoil", "aircraft", "assumptions", "control", "stability", "tailoring", "weighting_study")
 
 
 def checked_case(config: Mapping, where: str) -> Case:
-    """The case a configuration defines (:meth:`aeroservo.cases.Case.from_config`, which checks it).
+    """The case a configuration defines (:meth:`aeroservo.pipeline.cases.Case.from_config`, which checks it).
 
     Parameters
     ----------

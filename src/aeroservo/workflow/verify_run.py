@@ -21,7 +21,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from aeroservo import cli
+from aeroservo.tools import cli
 
 HINT = ("verify: FAILED (the files above); their columns: aeroservo verify --details --failures-only; "
         "intended changes: aeroservo accept (README, 'Verify a rebuild')")

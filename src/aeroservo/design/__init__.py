@@ -1,0 +1,1 @@
+"""Design: LQR control laws, eigenvalue sensitivities and the tailoring procedure with its settings and history."""
