@@ -17,6 +17,8 @@ from pathlib import Path as _Path
 
 REFERENCE_DIR = "results/reference"
 REFERENCE_TOLERANCES = f"{REFERENCE_DIR}/tolerances.csv"
+# the configuration the references were built with (`aeroservo accept` records it)
+REFERENCE_CONFIG = f"{REFERENCE_DIR}/config.json"
 REFERENCE_DATA = sorted(str(p) for p in _Path(REFERENCE_DIR, "data").rglob("*.csv"))
 VERIFY_REPORT = {
     "report": "results/verify/report.txt",
@@ -60,8 +62,11 @@ rule verify_data:
         src("tools.cli"),
         workflow_modules("job", "verify_run"),
         REFERENCE_DATA,
-        # tolerances.csv when it exists: without it the job still runs and says so
-        lambda w: [REFERENCE_TOLERANCES] if os.path.exists(REFERENCE_TOLERANCES) else [],
+        # tolerances.csv and config.json when they exist: without them the job still runs and
+        # says so; an accepted configuration reruns it, so its report names today's
+        lambda w: [
+            f for f in (REFERENCE_TOLERANCES, REFERENCE_CONFIG) if os.path.exists(f)
+        ],
         data=DATA_TARGETS,
         job_script="workflow/scripts/verify_run.py",
     output:
