@@ -155,3 +155,12 @@ def test_bad_grids_and_runs_are_named_at_start_up():
         Case.from_config(bad)
     with pytest.raises(ValueError, match=r"x_beta\.value = 0\.2: outside its range"):
         Case.from_config({**CONFIG, "assumptions": _with("x_beta", value=0.2)})
+
+
+def test_only_the_parts_a_computation_reads_decide_its_reuse():
+    """The runs do not read X0's reading (their settings hold what they read of the law), so a
+    sweep reuses them across initial_rate_units; the law's part differs."""
+    other = {**CONFIG, "assumptions": _with("initial_rate_units", value="rad_per_s")}
+    mine, theirs = (ModelCase.from_config(c, "aircraft") for c in (CONFIG, other))
+    assert mine.only(["tailoring"]) == theirs.only(["tailoring"]) and mine.only(["tailoring"]).lqr is None
+    assert mine.only(["lqr"]) != theirs.only(["lqr"])

@@ -155,14 +155,19 @@ def model_from_config(kind: str, airfoil: Mapping, aircraft: Mapping | None, ass
     ``tail_ratio`` (b_t/b [-]) and ``overrides`` as for :func:`aircraft_from_config`; an airfoil
     has no tail, so ``tail_ratio`` must then be None or 0.
     """
+    _check_model(kind, tail_ratio)
     if kind == "aircraft":
         tail = {} if tail_ratio is None else {"tail_ratio": tail_ratio}
         return aircraft_from_config(airfoil, aircraft, assumptions, **tail, **overrides)
-    if kind != "airfoil":
-        raise ValueError(f"invalid model kind {kind!r}: must be 'airfoil' or 'aircraft'")
-    if tail_ratio:
-        raise ValueError(f"invalid tail_ratio = {tail_ratio!r} for the airfoil: it has no tail (use 0 or omit it)")
     return airfoil_from_config(airfoil, assumptions, **overrides)
+
+
+def _check_model(kind: str, tail_ratio=None) -> None:
+    """``kind`` is a model kind, and an airfoil's ``tail_ratio`` is None or 0 (it has no tail)."""
+    if kind not in MODEL_KINDS:
+        raise ValueError(f"invalid model kind {kind!r}: must be 'airfoil' or 'aircraft'")
+    if kind == "airfoil" and tail_ratio:
+        raise ValueError(f"invalid tail_ratio = {tail_ratio!r} for the airfoil: it has no tail (use 0 or omit it)")
 
 
 def entries_for(model, values: Mapping | None) -> dict:
@@ -323,11 +328,6 @@ def _parts(parts) -> tuple[str, ...]:
     return CASE_PARTS if "tailoring" in parts else tuple(p for p in CASE_PARTS if p in parts)
 
 
-def _check_kind(kind: str) -> None:
-    if kind not in MODEL_KINDS:
-        raise ValueError(f"invalid model kind {kind!r}: must be 'airfoil' or 'aircraft'")
-
-
 @dataclass(frozen=True)
 class LQRSettings:
     """What :func:`aeroservo.design.control.lqr_design` reads besides the model and U_des
@@ -420,7 +420,7 @@ class ModelCase:
         ValueError
             Naming the offending key (``tailoring.<kind>: ...`` for the run's settings).
         """
-        _check_kind(kind)
+        _check_model(kind)
         parts = _parts(parts)
         assumptions = config["assumptions"]
         model = model_from_config(kind, config["airfoil"], config.get("aircraft"), assumptions)
@@ -443,18 +443,18 @@ class ModelCase:
         """The model with ``tail_ratio`` (b_t/b [-]; None: the configured one) and structural
         fields (e.g. ``a_e=-0.2``) changed; the airfoil has no tail, so its ``tail_ratio`` must be
         None or 0."""
-        if self.kind == "airfoil" and tail_ratio:
-            raise ValueError(f"invalid tail_ratio = {tail_ratio!r} for the airfoil: it has no tail (use 0 or omit it)")
+        _check_model(self.kind, tail_ratio)
         tail = {} if tail_ratio is None or self.kind == "airfoil" else {"tail_ratio": tail_ratio}
         changes = {**tail, **structure}
         return self.model.with_(**changes) if changes else self.model
 
     def only(self, parts) -> "ModelCase":
-        """This case with only the parts ``parts`` (as :meth:`from_config` builds them; the
-        others None): what a computation that reads those parts alone depends on, so two
-        cases equal after ``only`` give it bit-equal inputs."""
-        keep = _parts(parts)
-        return ModelCase(self.kind, self.model, *(getattr(self, f) if p in keep else None
+        """This case with the parts ``parts`` alone, the others None: what a computation that
+        reads only those parts depends on, so two cases equal after ``only`` give it bit-equal
+        inputs. Unlike :meth:`from_config`, ``"tailoring"`` keeps the run alone: its settings
+        hold what the run reads of the law and the sweep (not X0, which it does not read)."""
+        _parts(parts)
+        return ModelCase(self.kind, self.model, *(getattr(self, f) if p in parts else None
                                                   for p, f in zip(CASE_PARTS, ("lqr", "sweep_points", "run"))))
 
     def need(self, part: str):
@@ -494,7 +494,7 @@ def case_config(config: Mapping, kind: str, parts=()) -> dict:
     -------
     dict
     """
-    _check_kind(kind)
+    _check_model(kind)
     parts = _parts(parts)
     feeds = {"airfoil", kind, *parts}
     out = {"airfoil": dict(config["airfoil"]),
@@ -629,5 +629,5 @@ class Case:
 
     def model(self, kind: str) -> ModelCase:
         """The ``kind`` model's case."""
-        _check_kind(kind)
+        _check_model(kind)
         return getattr(self, kind)
