@@ -18,7 +18,8 @@ from aeroservo.design.control import cost_grid, lqr_design
 from aeroservo.physics.models import Aircraft
 from aeroservo.design.tailoring import validate_settings
 from aeroservo.pipeline.catalogue import udes_label
-from aeroservo.workflow.config_checks import ConfigError, config_errors, grid_override_errors, load_yaml
+from aeroservo.pipeline.config_schema import ConfigError, config_errors, grid_override_errors
+from aeroservo.workflow.config_checks import load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = "workflow/config/config.yaml"

@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from aeroservo.tools.costs import build_cpu_estimate, duration_text
-from aeroservo.paper.search import deep_merge
+from aeroservo.pipeline.cases import deep_merge
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config" / "config.yaml").read_text())

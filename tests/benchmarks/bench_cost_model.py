@@ -243,7 +243,7 @@ def main():
 
 def studies_of(config):
     """The shipped studies, merged onto ``config`` as common.smk merges them."""
-    from aeroservo.paper.search import deep_merge
+    from aeroservo.pipeline.cases import deep_merge
 
     found = []
     for path in sorted((ROOT / "workflow" / "studies").glob("*.y*ml")):

@@ -27,12 +27,8 @@ JOB = _job.JOB  # the shell command of every rule that runs an adapter script
 
 
 from aeroservo.pipeline.cases import case_config  # noqa: E402
-from aeroservo.paper.search import (
-    deep_merge,
-)  # noqa: E402 - one definition, shared with the search
-from aeroservo.pipeline.catalogue import COST_GRID_FIGURES  # noqa: E402
+from aeroservo.pipeline.catalogue import COST_GRID_FIGURES, udes_label  # noqa: E402
 from aeroservo.paper.claims import claim_context  # noqa: E402
-from aeroservo.pipeline.catalogue import udes_label  # noqa: E402
 from aeroservo.tools.costs import build_cpu_estimate  # noqa: E402
 from aeroservo.workflow.sources import DATA_FILES, sibling_imports  # noqa: E402
 from aeroservo.workflow.adapter import data_path  # noqa: E402 (a table id's file)

@@ -4,11 +4,11 @@ from aeroservo.paper.search import (
     STAGES,
     evaluator_claim_ids,
     n_chunks,
-    nested,
     resolve_evaluator,
     validate_search,
 )  # noqa: E402
-from aeroservo.workflow.config_checks import grid_override_errors  # noqa: E402
+from aeroservo.pipeline.cases import deep_merge, nested  # noqa: E402
+from aeroservo.pipeline.config_schema import grid_override_errors  # noqa: E402
 
 SEARCH = "results/search"
 SEARCH_SECTION = config["reconstruction_search"]

@@ -11,8 +11,7 @@ compute. Each file is written as soon as it is done.
 import copy
 
 from aeroservo.workflow import adapter
-from aeroservo.paper.search import deep_merge
-from aeroservo.pipeline.cases import MODEL_KINDS, ModelCase, grid_values
+from aeroservo.pipeline.cases import MODEL_KINDS, ModelCase, deep_merge, grid_values
 from aeroservo.pipeline.sweeps import KeyResultSettings, sweep_key_results
 
 

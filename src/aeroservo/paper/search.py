@@ -38,8 +38,11 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-__all__ = ["SCALES", "STAGES", "STAGE_FIDELITY", "ADOPTION_RULES", "CLAIM_COLUMNS", "Dimension", "Sample", "get_key",
-           "nested", "deep_merge", "parse_dimensions", "validate_search", "resolve_evaluator", "claims_evaluator",
+# the configuration's merges are the case's (aeroservo.pipeline.cases); the search applies them
+from ..pipeline.cases import deep_merge, get_key, nested
+
+__all__ = ["SCALES", "STAGES", "STAGE_FIDELITY", "ADOPTION_RULES", "CLAIM_COLUMNS", "Dimension", "Sample",
+           "parse_dimensions", "validate_search", "resolve_evaluator", "claims_evaluator",
            "evaluator_claim_ids", "sobol_units", "candidate_table", "default_candidate", "stage_count",
            "candidate_config", "evaluate_candidates", "scored_ids", "capped_matrix", "score_candidates", "ranked",
            "candidates_wide", "tied_candidates", "degeneracy", "leave_one_figure_out", "cross_validated_adoption",
@@ -135,59 +138,6 @@ def _cell(dimension: Dimension, value):
 
 def _uncell(dimension: Dimension, cell):
     return float(cell) if dimension.numeric else json.loads(cell)
-
-
-def get_key(config: Mapping, key: str):
-    """The value at dotted key path ``key``; KeyError naming the first missing component.
-
-    Parameters
-    ----------
-    config : mapping
-        A nested configuration.
-    key : str
-        Dotted key path, e.g. ``"assumptions.body_mass_ratio.value"``.
-    """
-    node = config
-    for depth, part in enumerate(key.split(".")):
-        if not isinstance(node, Mapping) or part not in node:
-            raise KeyError(f"{'.'.join(key.split('.')[:depth + 1])!r} is not in the configuration")
-        node = node[part]
-    return node
-
-
-def nested(values: Mapping[str, object]) -> dict:
-    """``{"a.b": 1, "a.c": 2}`` -> ``{"a": {"b": 1, "c": 2}}``.
-
-    Parameters
-    ----------
-    values : mapping of str to object
-        Values by dotted key path (deep-copied into the result).
-    """
-    out: dict = {}
-    for key, value in values.items():
-        *parents, last = key.split(".")
-        node = out
-        for part in parents:
-            node = node.setdefault(part, {})
-        node[last] = copy.deepcopy(value)
-    return out
-
-
-def deep_merge(base: Mapping, overrides: Mapping) -> dict:
-    """``base`` with ``overrides`` applied key by key (mappings merged, everything else replaced).
-
-    Parameters
-    ----------
-    base : mapping
-        The nested configuration to start from (not modified).
-    overrides : mapping
-        Nested values that take precedence over ``base``.
-    """
-    out = dict(base)
-    for key, value in overrides.items():
-        merge = isinstance(value, Mapping) and isinstance(base.get(key), Mapping)
-        out[key] = deep_merge(base[key], value) if merge else value
-    return out
 
 
 def _assumption_range(config: Mapping, key: str):

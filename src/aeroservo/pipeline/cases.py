@@ -12,6 +12,7 @@ Pure: a mapping in, a model or settings out. Assumptions whose ``field`` is ``ai
 """
 from __future__ import annotations
 
+import copy
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 
@@ -22,7 +23,7 @@ from ..physics.theodorsen import JONES_WAGNER
 
 __all__ = ["WAGNER_APPROXIMATIONS", "ASSUMPTION_FIELDS", "assumption_values", "airfoil_from_config",
            "aircraft_from_config", "entries_for", "FLAP_OUTPUTS", "check_assumption_ranges", "output_weight_overrides", "control_settings",
-           "tailoring_settings", "final_design", "grid_values", "CASE_PARTS", "MODEL_KINDS", "LQRSettings",
+           "tailoring_settings", "final_design", "get_key", "nested", "deep_merge", "grid_values", "CASE_PARTS", "MODEL_KINDS", "LQRSettings",
            "TailoringSetup", "ModelCase", "Grid", "GRID_PATHS", "Case", "case_config"]
 
 #: Named exponential Wagner approximations selectable by the ``wagner_approximation`` assumption.
@@ -291,6 +292,59 @@ def final_design(history, parameters) -> dict:
     """
     last = history.sort_values("cycle").iloc[-1]
     return {name: float(last[name]) for name in parameters}
+
+
+def get_key(config: Mapping, key: str):
+    """The value at dotted key path ``key``; KeyError naming the first missing component.
+
+    Parameters
+    ----------
+    config : mapping
+        A nested configuration.
+    key : str
+        Dotted key path, e.g. ``"assumptions.body_mass_ratio.value"``.
+    """
+    node = config
+    for depth, part in enumerate(key.split(".")):
+        if not isinstance(node, Mapping) or part not in node:
+            raise KeyError(f"{'.'.join(key.split('.')[:depth + 1])!r} is not in the configuration")
+        node = node[part]
+    return node
+
+
+def nested(values: Mapping[str, object]) -> dict:
+    """``{"a.b": 1, "a.c": 2}`` -> ``{"a": {"b": 1, "c": 2}}``.
+
+    Parameters
+    ----------
+    values : mapping of str to object
+        Values by dotted key path (deep-copied into the result).
+    """
+    out: dict = {}
+    for key, value in values.items():
+        *parents, last = key.split(".")
+        node = out
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[last] = copy.deepcopy(value)
+    return out
+
+
+def deep_merge(base: Mapping, overrides: Mapping) -> dict:
+    """``base`` with ``overrides`` applied key by key (mappings merged, everything else replaced).
+
+    Parameters
+    ----------
+    base : mapping
+        The nested configuration to start from (not modified).
+    overrides : mapping
+        Nested values that take precedence over ``base``.
+    """
+    out = dict(base)
+    for key, value in overrides.items():
+        merge = isinstance(value, Mapping) and isinstance(base.get(key), Mapping)
+        out[key] = deep_merge(base[key], value) if merge else value
+    return out
 
 
 def grid_values(spec: Mapping) -> np.ndarray:
@@ -612,15 +666,32 @@ class Case:
     claims: dict
 
     @classmethod
-    def from_config(cls, config: Mapping) -> "Case":
-        """Check and build the case of a whole configuration (the schema checked already, as
-        :func:`aeroservo.workflow.config_checks.check_config` does).
+    def from_config(cls, config: Mapping, *, schema: Mapping | None = None, where: str = "config") -> "Case":
+        """Check and build the case of a whole configuration: the one place a configuration is
+        checked, its values against ``schema`` first (:mod:`aeroservo.pipeline.config_schema`),
+        then every model, law, run, grid and assumption range as the case is built.
+
+        Parameters
+        ----------
+        config : mapping
+            A whole configuration (``workflow/config/config.yaml``'s structure).
+        schema : mapping, optional
+            Its JSON schema (``workflow/schemas/config.schema.yaml``, read); None: the values'
+            types and ranges are taken as checked already.
+        where : str
+            What the configuration is, for the schema's message (``"config"``).
 
         Raises
         ------
+        ConfigError
+            ``"<where>: invalid configuration: ..."``, every key the schema refuses.
         ValueError
             Naming the offending key and its valid range.
         """
+        if schema is not None:
+            from .config_schema import check_config  # it merges configurations with this module's
+
+            check_config(config, schema, where)
         check_assumption_ranges(config["assumptions"])
         models = {kind: ModelCase.from_config(config, kind) for kind in MODEL_KINDS}
         grids = {path: Grid.from_config(_entry(config, path), path) for path in GRID_PATHS}

@@ -19,9 +19,9 @@ import re
 from collections.abc import Mapping
 from pathlib import Path
 
-from ..pipeline.cases import Case
-from ..paper.search import deep_merge
-from .config_checks import ConfigError, check_config, load_yaml
+from ..pipeline.cases import Case, deep_merge
+from ..pipeline.config_schema import ConfigError, check_config
+from .config_checks import load_yaml
 
 __all__ = ["PAPER_ROOT", "STUDY_NAME", "LOOP_RULE_PREFIXES", "FORBIDDEN_OVERRIDES", "VARIANT_SECTIONS",
            "checked_case", "study_files", "load_study", "load_studies", "assumption_variants",
@@ -48,15 +48,20 @@ FORBIDDEN_OVERRIDES = {
 VARIANT_SECTIONS = ("airfoil", "aircraft", "assumptions", "control", "stability", "tailoring", "weighting_study")
 
 
-def checked_case(config: Mapping, where: str) -> Case:
-    """The case a configuration defines (:meth:`aeroservo.pipeline.cases.Case.from_config`, which checks it).
+def checked_case(config: Mapping, where: str, schema: Mapping | None = None, schema_where: str | None = None) -> Case:
+    """The case a configuration defines (:meth:`aeroservo.pipeline.cases.Case.from_config`, which
+    checks it: against ``schema`` first, when given).
 
     Parameters
     ----------
     config : mapping
-        A whole configuration, its schema checked.
+        A whole configuration.
     where : str
         What the configuration is, for the message (``"config"``, ``"study 'heavy' (...)"``).
+    schema : mapping, optional
+        The config's schema; None: checked already.
+    schema_where : str, optional
+        What the schema's message calls the configuration (default ``where``).
 
     Returns
     -------
@@ -65,10 +70,13 @@ def checked_case(config: Mapping, where: str) -> Case:
     Raises
     ------
     ConfigError
-        ``"<where>: invalid model configuration: <the key and its problem>"``.
+        ``"<schema_where>: invalid configuration: ..."`` for the schema,
+        ``"<where>: invalid model configuration: <the key and its problem>"`` for the rest.
     """
     try:
-        return Case.from_config(config)
+        return Case.from_config(config, schema=schema, where=schema_where or where)
+    except ConfigError:
+        raise
     except (ValueError, TypeError) as error:
         raise ConfigError(f"{where}: invalid model configuration: {error}") from None
 
@@ -111,18 +119,15 @@ def _check_name(name: str, where: str, rule_names) -> None:
                           "figure job (figures_<study>) would be (its target would clash); rename the file")
 
 
-def _merged_study(path: Path, where: str, config: Mapping, config_schema: Mapping, study_schema: Mapping,
-                  shown: Path) -> tuple[dict, dict]:
-    """(the study file's mapping, the config with its overrides), both checked by their schema."""
+def _merged_study(path: Path, where: str, config: Mapping, study_schema: Mapping, shown: Path) -> tuple[dict, dict]:
+    """(the study file's mapping, checked by its schema; the config with its overrides)."""
     study = load_yaml(path, "a study: keys description, base, products, overrides", shown)
     check_config(study, study_schema, where)
     overrides = study.get("overrides") or {}
     for section, why in FORBIDDEN_OVERRIDES.items():
         if section in overrides:
             raise ConfigError(f"{where}: overrides.{section}: {why}")
-    merged = deep_merge(copy.deepcopy(config), study.get("overrides", {}))
-    check_config(merged, config_schema, f"{where}, merged onto the config")
-    return study, merged
+    return study, deep_merge(copy.deepcopy(config), study.get("overrides", {}))
 
 
 def load_study(path: Path, config: Mapping, config_schema: Mapping, study_schema: Mapping, rule_names,
@@ -159,8 +164,8 @@ def load_study(path: Path, config: Mapping, config_schema: Mapping, study_schema
     name, shown = path.stem, path.relative_to(root)
     where = f"study {name!r} ({shown})"
     _check_name(name, where, rule_names)
-    study, merged = _merged_study(path, where, config, config_schema, study_schema, shown)
-    case = checked_case(merged, where)
+    study, merged = _merged_study(path, where, config, study_schema, shown)
+    case = checked_case(merged, where, config_schema, f"{where}, merged onto the config")
     valid = product_figures[study["base"]]
     unknown = sorted(set(study["products"]) - set(valid))
     if unknown:
@@ -203,8 +208,7 @@ def load_studies(config: Mapping, config_schema: Mapping, study_schema: Mapping,
     ConfigError
         The config's or a study's problem, named (the config's first).
     """
-    check_config(config, config_schema, "config")
-    studies = {PAPER_ROOT: {"name": "paper", "config": config, "case": checked_case(config, "config"),
+    studies = {PAPER_ROOT: {"name": "paper", "config": config, "case": checked_case(config, "config", config_schema),
                             "base": ["airfoil", "aircraft"], "products": sorted(product_figures["aircraft"])}}
     for path in study_files(study_dir, root):
         study_root, study = load_study(path, config, config_schema, study_schema, rule_names, product_figures, root)
