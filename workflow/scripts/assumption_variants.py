@@ -8,19 +8,17 @@ results whose restricted case an earlier variant of the share had (the airfoil's
 aircraft-only assumption, say) is taken from it, so a variant's numbers are those its own job would
 compute. Each file is written as soon as it is done.
 """
-import copy
-
 from aeroservo.workflow import adapter
-from aeroservo.pipeline.cases import MODEL_KINDS, ModelCase, deep_merge, grid_values
+from aeroservo.workflow.studies import variant_config
+from aeroservo.pipeline.cases import MODEL_KINDS, ModelCase, grid_values
 from aeroservo.pipeline.sweeps import KeyResultSettings, sweep_key_results
 
 
 def variant_cases(config, variants):
-    """The (airfoil, aircraft) cases of each variant, as common.smk's load_assumption_variants
-    builds (and checks) its configuration."""
+    """The (airfoil, aircraft) cases of each variant, of the configuration common.smk builds and
+    checks for it (aeroservo.workflow.studies.variant_config)."""
     for variant in variants:
-        c = config if variant["assumption"] == "baseline" else deep_merge(
-            copy.deepcopy(config), {"assumptions": {variant["assumption"]: {"value": variant["value"]}}})
+        c = variant_config(config, variant["assumption"], variant["value"])
         yield tuple(ModelCase.from_config(c, kind) for kind in MODEL_KINDS)
 
 

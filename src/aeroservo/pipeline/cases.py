@@ -636,13 +636,6 @@ GRID_PATHS = ("open_loop.aircraft", "open_loop.airfoil", "cost_grid.aircraft", "
               "pole_zero.aircraft", "pole_zero.airfoil", "tailoring.pole_zero_aircraft")
 
 
-def _entry(config: Mapping, path: str):
-    node = config
-    for key in path.split("."):
-        node = node[key]
-    return node
-
-
 @dataclass(frozen=True)
 class Case:
     """A whole configuration's case: both models' cases and every table grid.
@@ -694,7 +687,7 @@ class Case:
             check_config(config, schema, where)
         check_assumption_ranges(config["assumptions"])
         models = {kind: ModelCase.from_config(config, kind) for kind in MODEL_KINDS}
-        grids = {path: Grid.from_config(_entry(config, path), path) for path in GRID_PATHS}
+        grids = {path: Grid.from_config(get_key(config, path), path) for path in GRID_PATHS}
         loci = {kind: _axis(config["tailoring"]["root_locus"][f"{kind}_U"]) for kind in MODEL_KINDS}
         return cls(models["airfoil"], models["aircraft"], grids, loci, assumption_values(config["assumptions"], "claims"))
 

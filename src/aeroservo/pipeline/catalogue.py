@@ -21,7 +21,7 @@ from decimal import Decimal
 
 __all__ = ["FIDELITIES", "Table", "TABLES", "TABLE_IDS", "CLOSED_LOOP_TABLES", "HISTORY_TABLES",
            "FINAL_DESIGN_TABLES", "COST_GRID_FIGURES", "udes_label", "closed_loop_table_id", "check_table_id",
-           "study_tables", "builder_groups"]
+           "study_tables", "check_fidelity", "builder_groups"]
 
 #: Fidelities of the in-process tables, cheapest first (:func:`aeroservo.pipeline.evaluation.claim_tables`).
 FIDELITIES = ("screen", "full")
@@ -208,6 +208,27 @@ def study_tables(figures, *, every: bool = False) -> tuple[str, ...]:
         chosen |= more
 
 
+def check_fidelity(fidelity: str) -> str:
+    """``fidelity`` if it is one of :data:`FIDELITIES`.
+
+    Parameters
+    ----------
+    fidelity : str
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        Naming the value and the valid ones.
+    """
+    if fidelity not in FIDELITIES:
+        raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
+    return fidelity
+
+
 def builder_groups(fidelity: str) -> list[tuple[Table, tuple[str, ...]]]:
     """What :func:`aeroservo.pipeline.evaluation.claim_tables` makes at ``fidelity``: one entry per call
     of a builder, its first table's record and the ids of the tables the call makes (those
@@ -222,9 +243,7 @@ def builder_groups(fidelity: str) -> list[tuple[Table, tuple[str, ...]]]:
     -------
     list of (Table, tuple of str)
     """
-    if fidelity not in FIDELITIES:
-        raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
-    allowed = FIDELITIES[:FIDELITIES.index(fidelity) + 1]
+    allowed = FIDELITIES[:FIDELITIES.index(check_fidelity(fidelity)) + 1]
     groups: dict = {}
     for t in TABLES:
         if t.builder is not None and t.fidelity in allowed:

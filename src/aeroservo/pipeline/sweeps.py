@@ -82,17 +82,70 @@ def weighting_study(airfoil, aircraft, weightings, *, X0, a_e, U_des: float = 6.
     return pd.DataFrame(rows, columns=["weighting", "metric", "value", "paper", "agrees"])
 
 
+def _airfoil_open_loop_rows(case, s):
+    rows = []
+    for x in (-0.4, 0.0):
+        sb = stability_boundaries(case.model.with_(a_e=x), s.U_max, sweep_points=case.need("stability"))
+        rows += [(f"airfoil open-loop flutter U, a_e = {x:g}", sb.first("flutter")),
+                 (f"airfoil open-loop divergence U, a_e = {x:g}", sb.first("divergence"))]
+    return rows
+
+
+def _aircraft_open_loop_rows(case, s):
+    def first_flutter(model):
+        return stability_boundaries(model, s.U_max, sweep_points=case.need("stability")).first("flutter")
+    aircraft = case.model
+    return [("aircraft (no tail) first flutter U, a_e = -0.4", first_flutter(aircraft.with_(a_e=-0.4))),
+            (f"aircraft (b_t/b = {s.tail_ratio:g}) first flutter U, a_e = -0.4",
+             first_flutter(aircraft.with_(a_e=-0.4, tail_ratio=s.tail_ratio)))]
+
+
+def _airfoil_cost_peak_rows(case, s):
+    U_peak = np.linspace(5.0, 7.0, 41)
+    peak = cost_grid(case.model, [-0.4], U_peak, **case.need("lqr").kwargs())
+    return [("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak))]
+
+
+def _aircraft_cost_ridge_rows(case, s):
+    U_ridge = np.linspace(6.5, 9.5, 61)
+    ridge = cost_grid(case.model, [-0.3], U_ridge, **case.need("lqr").kwargs())
+    return [("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge))]
+
+
+def _airfoil_envelope_rows(case, s):
+    a_e = np.asarray(s.a_e, dtype=float)
+    _, summary = closed_loop_boundaries([case.model.with_(a_e=float(x)) for x in a_e],
+                                        [{"a_e [-]": float(x)} for x in a_e], s.U_des, s.U_max,
+                                        **case.need("lqr").kwargs(), sweep_points=case.need("stability"))
+    stable = summary["stable_up_to [-]"].to_numpy(dtype=float)
+    best = int(np.nanargmax(stable)) if np.isfinite(stable).any() else 0
+    return [(f"airfoil closed-loop (U_des = {s.U_des:g}) highest stable U", stable[best]),
+            (f"airfoil closed-loop (U_des = {s.U_des:g}) a_e of the highest stable U", a_e[best]),
+            (f"airfoil closed-loop (U_des = {s.U_des:g}) stable U at a_e = -0.4",
+             float(summary.loc[np.argmin(np.abs(a_e + 0.4)), "stable_up_to [-]"]))]
+
+
+def _tailoring_rows(case, s):
+    from ..design.tailoring import tailor
+
+    run = case.need("tailoring")
+    history = tailor(case.at(tail_ratio=run.tail_ratio), run.design0, run.settings).tailoring_history
+    return ([(f"{case.kind} tailoring final {name}", float(history.values(name)[-1]))
+             for name in run.settings["parameters"]]
+            + [(f"{case.kind} tailoring final stable U", float(history.stable_up_to[-1]))])
+
+
 #: The parts of the key results: each reads one model's case with the listed parts only
-#: (:data:`aeroservo.pipeline.cases.CASE_PARTS`), so variants whose restricted cases are equal share it
-#: (:func:`sweep_key_results`).
+#: (:data:`aeroservo.pipeline.cases.CASE_PARTS`), so variants whose restricted cases are equal
+#: share it (:func:`sweep_key_results`): ``{part: (model kind, case parts, its rows)}``.
 KEY_RESULT_PARTS = {
-    "airfoil open loop": ("airfoil", ("stability",)),
-    "aircraft open loop": ("aircraft", ("stability",)),
-    "airfoil cost peak": ("airfoil", ("lqr",)),
-    "aircraft cost ridge": ("aircraft", ("lqr",)),
-    "airfoil envelope": ("airfoil", ("lqr", "stability")),
-    "airfoil tailoring": ("airfoil", ("tailoring",)),
-    "aircraft tailoring": ("aircraft", ("tailoring",)),
+    "airfoil open loop": ("airfoil", ("stability",), _airfoil_open_loop_rows),
+    "aircraft open loop": ("aircraft", ("stability",), _aircraft_open_loop_rows),
+    "airfoil cost peak": ("airfoil", ("lqr",), _airfoil_cost_peak_rows),
+    "aircraft cost ridge": ("aircraft", ("lqr",), _aircraft_cost_ridge_rows),
+    "airfoil envelope": ("airfoil", ("lqr", "stability"), _airfoil_envelope_rows),
+    "airfoil tailoring": ("airfoil", ("tailoring",), _tailoring_rows),
+    "aircraft tailoring": ("aircraft", ("tailoring",), _tailoring_rows),
 }
 
 
@@ -133,23 +186,9 @@ def key_result_rows(part: str, case, settings: KeyResultSettings = KeyResultSett
         inf where the instability does not occur below ``U_max``, nan where a result does not
         exist (e.g. no cost ridge in the searched band).
     """
-    s = settings
-    if part.endswith("open loop"):
-        rows = _airfoil_open_loop_rows if case.kind == "airfoil" else _aircraft_open_loop_rows
-        extra = () if case.kind == "airfoil" else (s.tail_ratio,)
-        return rows(case.model, s.U_max, *extra, case.need("stability"))
-    if part.endswith("tailoring"):
-        run = case.need("tailoring")
-        return _tailoring_rows(case.kind, case.at(tail_ratio=run.tail_ratio), run.design0, run.settings)
-    law = case.need("lqr").kwargs()
-    if part == "airfoil cost peak":
-        return _airfoil_cost_peak_rows(case.model, law)
-    if part == "aircraft cost ridge":
-        return _aircraft_cost_ridge_rows(case.model, law)
-    if part == "airfoil envelope":
-        return _airfoil_envelope_rows(case.model, law, np.asarray(s.a_e, dtype=float), s.U_des, s.U_max,
-                                      case.need("stability"))
-    raise ValueError(f"invalid key-result part {part!r}: must be one of {list(KEY_RESULT_PARTS)}")
+    if part not in KEY_RESULT_PARTS:
+        raise ValueError(f"invalid key-result part {part!r}: must be one of {list(KEY_RESULT_PARTS)}")
+    return KEY_RESULT_PARTS[part][2](case, settings)
 
 
 def _frame(rows) -> pd.DataFrame:
@@ -204,7 +243,7 @@ def sweep_key_results(variants, settings: KeyResultSettings = KeyResultSettings(
     for airfoil, aircraft in variants:
         cases, rows = {"airfoil": airfoil, "aircraft": aircraft}, []
         for part in parts:
-            kind, case_parts = KEY_RESULT_PARTS[part]
+            kind, case_parts, _ = KEY_RESULT_PARTS[part]
             case = cases[kind].only(case_parts)
             found = next((r for p, c, r in done if p == part and c == case), None)
             if found is None:
@@ -212,55 +251,6 @@ def sweep_key_results(variants, settings: KeyResultSettings = KeyResultSettings(
                 done.append((part, case, found))
             rows += found
         yield _frame(rows)
-
-
-def _airfoil_open_loop_rows(airfoil, U_max, sweep_points):
-    rows = []
-    for x in (-0.4, 0.0):
-        sb = stability_boundaries(airfoil.with_(a_e=x), U_max, sweep_points=sweep_points)
-        rows += [(f"airfoil open-loop flutter U, a_e = {x:g}", sb.first("flutter")),
-                 (f"airfoil open-loop divergence U, a_e = {x:g}", sb.first("divergence"))]
-    return rows
-
-
-def _aircraft_open_loop_rows(aircraft, U_max, tail_ratio, sweep_points):
-    def first_flutter(model):
-        return stability_boundaries(model, U_max, sweep_points=sweep_points).first("flutter")
-    return [("aircraft (no tail) first flutter U, a_e = -0.4", first_flutter(aircraft.with_(a_e=-0.4))),
-            (f"aircraft (b_t/b = {tail_ratio:g}) first flutter U, a_e = -0.4",
-             first_flutter(aircraft.with_(a_e=-0.4, tail_ratio=tail_ratio)))]
-
-
-def _airfoil_cost_peak_rows(airfoil, law):
-    U_peak = np.linspace(5.0, 7.0, 41)
-    peak = cost_grid(airfoil, [-0.4], U_peak, **law)
-    return [("airfoil cost peak U_des, a_e = -0.4", ridge_speed(peak.J[0], U_peak))]
-
-
-def _aircraft_cost_ridge_rows(aircraft, law):
-    U_ridge = np.linspace(6.5, 9.5, 61)
-    ridge = cost_grid(aircraft, [-0.3], U_ridge, **law)
-    return [("aircraft cost ridge U_des, a_e = -0.3", ridge_speed(ridge.J[0], U_ridge))]
-
-
-def _airfoil_envelope_rows(airfoil, law, a_e, U_des, U_max, sweep_points):
-    _, summary = closed_loop_boundaries([airfoil.with_(a_e=float(x)) for x in a_e],
-                                        [{"a_e [-]": float(x)} for x in a_e], U_des, U_max, **law,
-                                        sweep_points=sweep_points)
-    stable = summary["stable_up_to [-]"].to_numpy(dtype=float)
-    best = int(np.nanargmax(stable)) if np.isfinite(stable).any() else 0
-    return [(f"airfoil closed-loop (U_des = {U_des:g}) highest stable U", stable[best]),
-            (f"airfoil closed-loop (U_des = {U_des:g}) a_e of the highest stable U", a_e[best]),
-            (f"airfoil closed-loop (U_des = {U_des:g}) stable U at a_e = -0.4",
-             float(summary.loc[np.argmin(np.abs(a_e + 0.4)), "stable_up_to [-]"]))]
-
-
-def _tailoring_rows(label, model, design0, settings):
-    from ..design.tailoring import tailor
-
-    history = tailor(model, design0, settings).tailoring_history
-    return ([(f"{label} tailoring final {name}", float(history.values(name)[-1])) for name in settings["parameters"]]
-            + [(f"{label} tailoring final stable U", float(history.stable_up_to[-1]))])
 
 
 def sweep_table(results) -> pd.DataFrame:

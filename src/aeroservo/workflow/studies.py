@@ -24,7 +24,7 @@ from ..pipeline.config_schema import ConfigError, check_config
 from .config_checks import load_yaml
 
 __all__ = ["PAPER_ROOT", "STUDY_NAME", "LOOP_RULE_PREFIXES", "FORBIDDEN_OVERRIDES", "VARIANT_SECTIONS",
-           "checked_case", "study_files", "load_study", "load_studies", "assumption_variants",
+           "checked_case", "study_files", "load_study", "load_studies", "variant_config", "assumption_variants",
            "variant_files", "variant_params", "variant_share"]
 
 #: The paper's own tree (its study is built in: the config itself).
@@ -216,6 +216,28 @@ def load_studies(config: Mapping, config_schema: Mapping, study_schema: Mapping,
     return studies
 
 
+def variant_config(config: Mapping, assumption: str, value) -> dict:
+    """The configuration of one assumption variant: ``config`` with ``assumptions.<assumption>.value``
+    set to ``value`` (``config`` itself for the baseline, ``assumption == "baseline"``).
+
+    Parameters
+    ----------
+    config : mapping
+        The pipeline's configuration (not modified).
+    assumption : str
+        The assumption's name, or ``"baseline"``.
+    value : object
+        Its value in the variant.
+
+    Returns
+    -------
+    mapping
+    """
+    if assumption == "baseline":
+        return config
+    return deep_merge(copy.deepcopy(config), {"assumptions": {assumption: {"value": value}}})
+
+
 def assumption_variants(config: Mapping) -> dict:
     """Every alternative of every assumption as a whole configuration, each checked
     (:func:`checked_case`): the assumptions sweep.
@@ -239,7 +261,7 @@ def assumption_variants(config: Mapping) -> dict:
     variants = {("baseline", 0): (None, config)}
     for name, entry in config["assumptions"].items():
         for i, value in enumerate(entry["alternatives"], start=1):
-            variant = deep_merge(copy.deepcopy(config), {"assumptions": {name: {"value": value}}})
+            variant = variant_config(config, name, value)
             # a whole case per variant, ~0.5 ms: 8 ms for the paper's sixteen, under 1% of a dry run
             # (checking only the models a value reaches saved 2 ms of it; issue 18)
             checked_case(variant, f"assumption sweep {name} = {value!r}")

@@ -4,7 +4,7 @@ derived from it: which claims are scored, which tables the checks read, which cl
 """
 from __future__ import annotations
 
-from ...pipeline.catalogue import FIDELITIES, FINAL_DESIGN_TABLES, HISTORY_TABLES, closed_loop_table_id
+from ...pipeline.catalogue import FINAL_DESIGN_TABLES, HISTORY_TABLES, check_fidelity, closed_loop_table_id
 from .boundaries import (
     ENVELOPE_SOURCES, FIG06_OTHER_U_DES, FIG06_U_DES, airfoil_closed, all_close, below_open_loop,
     body_freedom_counts, divergence_below_open_loop, divergence_falls_aft, envelope_runs, forward_gain,
@@ -170,9 +170,7 @@ def claims_at(fidelity: str) -> tuple[str, ...]:
     tuple of str
         In catalogue order (:data:`CLAIMS`).
     """
-    if fidelity not in FIDELITIES:
-        raise ValueError(f"invalid fidelity = {fidelity!r}: must be one of {FIDELITIES}")
-    if fidelity == "full":
+    if check_fidelity(fidelity) == "full":
         return tuple(CLAIMS)
     histories = set(HISTORY_TABLES.values())
 
