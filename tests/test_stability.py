@@ -31,6 +31,44 @@ def test_bialternate_sum_is_its_definition_entry_by_entry_and_stacks():
     assert bialternate_sum(np.ones((1, 1))).shape == (0, 0)
 
 
+@pytest.mark.parametrize("nonzero", ["rows", "columns", "full"])
+def test_linear_pencil_roots_are_the_quadratics_determinant_zeros(nonzero):
+    # M2 with two nonzero rows (or columns, or none zero): the pencil is m + 2 (or 2m) wide,
+    # and its finite eigenvalues are exactly the m + rank(M2) roots of det(M0 + U M1 + U^2 M2)
+    import aeroservo.physics.stability as stability
+
+    rng = np.random.default_rng(11)
+    m = 6
+    M0, M1, M2 = rng.normal(size=(3, m, m))
+    if nonzero == "rows":
+        M2[2:] = 0.0
+    elif nonzero == "columns":
+        M2[:, 2:] = 0.0
+    L, R = stability._linear_pencil(M0, M1, M2)
+    assert L.shape[0] == (2 * m if nonzero == "full" else m + 2)
+    from scipy import linalg
+    roots = linalg.eigvals(L, R)
+    roots = roots[np.isfinite(roots)]
+    assert roots.size == m + np.linalg.matrix_rank(M2)
+    for U in roots:
+        P = M0 + U * M1 + U * U * M2
+        smallest = np.linalg.svd(P, compute_uv=False)[-1]
+        assert smallest < 1e-10 * np.linalg.norm(P, 2)
+
+
+def test_polishing_never_moves_a_candidate_below_the_floor():
+    # a real eigenvalue U - 3e-8 crosses far below the floor (1e-5 at U_max = 10); a candidate
+    # just above the floor must not be polished into that root
+    import aeroservo.physics.stability as stability
+
+    U_max = 10.0
+    floor = stability._floor(U_max)
+    assert floor > 3e-8
+    assert stability._polish(lambda U: np.array([[U - 3e-8]]), 1.2 * floor, 0.0, U_max) is None
+    root, _, direction = stability._polish(lambda U: np.array([[U - 2 * floor]]), 1.9 * floor, 0.0, U_max)
+    assert root == pytest.approx(2 * floor, rel=1e-9) and direction == "onset"
+
+
 def test_stacked_eigvals_and_norms_equal_one_call_per_matrix():
     # stability_boundaries screens its candidates with one stacked eigvals: that must be the
     # same LAPACK result per matrix as one call each, bit for bit, on this machine

@@ -203,21 +203,40 @@ def _bialternate_terms(n):
 
 
 def _quadratic_real_roots(M0, M1, M2, U_max, imag_tol=1e-6):
-    """Real roots in (U_floor, U_max] of ``det(M0 + U M1 + U^2 M2) = 0`` by companion linearisation.
+    """Real roots in (U_floor, U_max] of ``det(M0 + U M1 + U^2 M2) = 0`` by a linearisation of
+    the size of ``M0`` plus the nonzero rows (or columns) of ``M2`` (paper/model.md §12).
 
     Roots below :func:`_floor` are dropped: at U = 0 the lag states (and the aircraft's
     unsprung body pitch) have zero eigenvalues, which show up as roots of order 1e-20.
     """
-    m = M0.shape[0]
-    # L = [[0, I], [-M0, -M1]], R = [[I, 0], [0, M2]], filled in place (np.block's overhead)
-    L, R = np.zeros((2 * m, 2 * m)), np.zeros((2 * m, 2 * m))
-    L[:m, m:] = R[:m, :m] = np.eye(m)
-    L[m:, :m], L[m:, m:], R[m:, m:] = -M0, -M1, M2
-    lam = linalg.eigvals(L, R)
+    lam = linalg.eigvals(*_linear_pencil(M0, M1, M2))
     lam = lam[np.isfinite(lam)]
     scale = np.maximum(1.0, np.abs(lam))
     real = lam[np.abs(lam.imag) <= imag_tol * scale].real
     return np.sort(real[(real > _floor(U_max)) & (real <= U_max * (1 + 1e-9))])
+
+
+def _linear_pencil(M0, M1, M2):
+    """A pencil ``(L, R)`` whose finite eigenvalues are the roots of ``det(M0 + U M1 + U^2 M2)``.
+
+    ``M2`` has few nonzero rows (only some states' equations carry U**2 terms, and their
+    bialternate sums keep that sparsity), so with ``y = U M2[r] x`` for those rows ``r``,
+    ``(M0 + U M1) x + U E y = 0`` and ``U M2[r] x = y`` (``E`` the identity's columns ``r``)
+    is linear in U and of size ``m + len(r)``: against the companion form's ``2m`` the QZ
+    costs a quarter to a third. Columns are used instead when fewer are nonzero (det of the
+    transpose).
+    """
+    rows = np.flatnonzero(np.any(M2 != 0, axis=1))
+    cols = np.flatnonzero(np.any(M2 != 0, axis=0))
+    if cols.size < rows.size:
+        M0, M1, M2, rows = M0.T, M1.T, M2.T, cols
+    m, k = M0.shape[0], rows.size
+    # L z = U R z with z = (x, y): L = [[M0, 0], [0, -I]], R = -[[M1, E], [M2[r], 0]]
+    L, R = np.zeros((m + k, m + k)), np.zeros((m + k, m + k))
+    L[:m, :m], L[m:, m:] = M0, -np.eye(k)
+    R[:m, :m], R[m:, :m] = -M1, -M2[rows]
+    R[rows, m + np.arange(k)] = -1.0
+    return L, R
 
 
 def _floor(U_max):
@@ -257,10 +276,14 @@ def _tracked_real_part(coeffs_A, target):
 
 
 def _polish(A_of_U, U_c, lam_c, U_max):
-    """Confirm a candidate crossing and locate it to ~1e-12; None if it is not a crossing."""
+    """Confirm a candidate crossing and locate it to ~1e-12; None if it is not a crossing.
+
+    The bracket stays above :func:`_floor`: a candidate just above it must not be polished
+    into a root below it (an eigenvalue that leaves zero at U = 0 is unstable at the start).
+    """
     g = _tracked_real_part(A_of_U, lam_c)
     for delta in (1e-7, 1e-6, 1e-5, 1e-4):
-        lo, hi = max(U_c - delta * max(1.0, U_c), 1e-12), min(U_c + delta * max(1.0, U_c), U_max)
+        lo, hi = max(U_c - delta * max(1.0, U_c), _floor(U_max)), min(U_c + delta * max(1.0, U_c), U_max)
         glo, ghi = g(lo), g(hi)
         # the bracket must follow the same eigenvalue: both ends near the candidate
         if glo.real * ghi.real < 0:
