@@ -271,3 +271,14 @@ def test_pairs_once_rejects_bad_input():
         stability_index([-1.0], 1.0, "pairs")
     with pytest.raises(ValueError, match="closed under conjugation"):
         stability_index([-1.0 + 1j, -2.0], 1.0, "pairs_once")
+
+
+@pytest.mark.parametrize("sweep_points, low", [(400, 40), (40, 10), (5, 10), (1000, 100)])
+def test_cross_check_sweep_has_its_low_speed_points_and_then_the_linear_ones(sweep_points, low):
+    import aeroservo.physics.stability as stability
+
+    U = stability._cross_check_speeds(10.0, sweep_points)
+    linear_start = 10.0 / sweep_points
+    assert np.count_nonzero(U < linear_start * (1 - 1e-12)) == low
+    assert U[0] == pytest.approx(10 * stability._floor(10.0)) and U[-1] == 10.0
+    assert np.all(np.diff(U) > 0)

@@ -305,13 +305,14 @@ reconstruction_search:
   second_seed:                # an independent Sobol sample: does the same reconstruction come out?
     seed: 2016
     candidates: 1024          # a power of 2, or 0 for none
-  candidates_per_chunk: 16    # one job per chunk (~20 s of CPU); byte-identical for any value
+  candidates_per_chunk: 64    # one job per chunk (~100 s of CPU); byte-identical for any value
   evaluator: "aeroservo.paper.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
   discrepancy_cap: 2.0        # a claim's discrepancy counts at most this in a score; pending = the cap (= absent)
   # Grids every candidate is scored on instead of the paper's (config key path -> value). Chosen so
   # that every a_e and speed a claim names (-0.4, 0, 5.5, 6, 7 ...) stays a grid point
   # (tests/benchmarks/bench_products.py's screen preset: every verdict of the default survives it).
   grids:
+    # 40 linear cross-check points, and so 10 low-speed ones (paper/model.md §11)
     stability.sweep_points: 40
     open_loop.aircraft.a_e.num: 21                   # a_e step 0.04
     open_loop.aircraft.tail_ratio: [0.0, 1.0, 3.0]   # no tail, a middle one, the largest

@@ -72,8 +72,10 @@ U_FLOOR = 1e-6
 SWEEP_POINTS = 400
 FLOOR_SCALE = 100.0
 #: Low-speed points added geometrically below the linear sweep of the cross-check, so that a
-#: crossing missed below its first point cannot hide in the starting count.
-LOW_SWEEP_POINTS = 40
+#: crossing missed below its first point cannot hide in the starting count: one for every
+#: LOW_SWEEP_RATIO linear points (40 for the default 400), at least LOW_SWEEP_MIN.
+LOW_SWEEP_RATIO = 10
+LOW_SWEEP_MIN = 10
 
 
 @dataclass(frozen=True)
@@ -302,9 +304,14 @@ def _count_unstable(A0, A1, A2, U, scale):
 
 
 def _cross_check_speeds(U_max, sweep_points):
-    """Sweep of the independent count: geometric from the floor, then linear up to ``U_max`` [-]."""
+    """Sweep of the independent count: geometric from the floor, then linear up to ``U_max`` [-].
+
+    The low part has one point for every :data:`LOW_SWEEP_RATIO` linear ones (at least
+    :data:`LOW_SWEEP_MIN`), so a coarser sweep (the search's 40 points) checks fewer low speeds too.
+    """
     linear = np.linspace(U_max / sweep_points, U_max, sweep_points)
-    low = np.geomspace(10 * _floor(U_max), linear[0], LOW_SWEEP_POINTS + 1)[:-1]
+    low_points = max(LOW_SWEEP_MIN, sweep_points // LOW_SWEEP_RATIO)
+    low = np.geomspace(10 * _floor(U_max), linear[0], low_points + 1)[:-1]
     return np.concatenate([low[low < linear[0]], linear])
 
 
