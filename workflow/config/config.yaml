@@ -305,7 +305,7 @@ reconstruction_search:
   second_seed:                # an independent Sobol sample: does the same reconstruction come out?
     seed: 2016
     candidates: 1024          # a power of 2, or 0 for none
-  candidates_per_chunk: 64    # one job per chunk (~100 s of CPU); byte-identical for any value
+  candidates_per_chunk: 65    # 16 jobs a seed, ~2 min of CPU each (even: two cores end together)
   evaluator: "aeroservo.paper.search:claims_evaluator"   # module:function(config, fidelity) -> claim scores
   discrepancy_cap: 2.0        # a claim's discrepancy counts at most this in a score; pending = the cap (= absent)
   # Grids every candidate is scored on instead of the paper's (config key path -> value). Chosen so
