@@ -44,6 +44,11 @@ speed's spectrum once, the Fig. 6 envelope claims' per-a_e itertuples. What is l
 the divergence and flutter pencils' QZ (``scipy.linalg.eigvals(L, R)``, 442 calls), the
 cross-check sweeps' and polishing's ``eigvals`` and the cost grids' Hamiltonian ``eig``, about
 60 % of a candidate; none can change without changing the numbers' last bits.
+
+Last bits accepted (b4a1bb6, 79689d1; the committed search rerun and re-accepted): the
+crossings' pencils are m + (nonzero rows of M2) wide instead of 2m (the Roger aircraft's flutter
+pencil 201, was 306), and the search's 40-point cross-check sweeps check 10 low speeds instead
+of 40. See docs/performance.md for the paired measurements and the whole run.
 """
 from __future__ import annotations
 
