@@ -206,7 +206,7 @@ def _bialternate_terms(n):
 
 def _quadratic_real_roots(M0, M1, M2, U_max, imag_tol=1e-6):
     """Real roots in (U_floor, U_max] of ``det(M0 + U M1 + U^2 M2) = 0`` by a linearisation of
-    the size of ``M0`` plus the nonzero rows (or columns) of ``M2`` (paper/model.md §12).
+    the size of ``M0`` plus the nonzero rows (or columns) of ``M2`` (paper/model.md §11).
 
     Roots below :func:`_floor` are dropped: at U = 0 the lag states (and the aircraft's
     unsprung body pitch) have zero eigenvalues, which show up as roots of order 1e-20.
@@ -224,9 +224,9 @@ def _linear_pencil(M0, M1, M2):
     ``M2`` has few nonzero rows (only some states' equations carry U**2 terms, and their
     bialternate sums keep that sparsity), so with ``y = U M2[r] x`` for those rows ``r``,
     ``(M0 + U M1) x + U E y = 0`` and ``U M2[r] x = y`` (``E`` the identity's columns ``r``)
-    is linear in U and of size ``m + len(r)``: against the companion form's ``2m`` the QZ
-    costs a quarter to a third. Columns are used instead when fewer are nonzero (det of the
-    transpose).
+    is linear in U and of size ``m + len(r)``, against the companion form's ``2m`` (for the
+    Roger aircraft's flutter pencil 201 against 306: about a third of the QZ's flops). Columns
+    are used instead when fewer are nonzero (the determinant of the transpose).
     """
     rows = np.flatnonzero(np.any(M2 != 0, axis=1))
     cols = np.flatnonzero(np.any(M2 != 0, axis=0))
