@@ -1,9 +1,11 @@
 """Stability boundaries and the stability index, against analytic values and brute force."""
 import numpy as np
 import pytest
+from scipy import linalg
 from scipy.optimize import linear_sum_assignment
 
 from aeroservo import Aircraft, Airfoil
+import aeroservo.physics.stability as stability
 from aeroservo.physics.flutter import exact_flutter
 from aeroservo.physics.stability import bialternate_sum, boundaries_table, ks_members, stability_boundaries, stability_index
 
@@ -35,8 +37,6 @@ def test_bialternate_sum_is_its_definition_entry_by_entry_and_stacks():
 def test_linear_pencil_roots_are_the_quadratics_determinant_zeros(nonzero):
     # M2 with two nonzero rows (or columns, or none zero): the pencil is m + 2 (or 2m) wide,
     # and its finite eigenvalues are exactly the m + rank(M2) roots of det(M0 + U M1 + U^2 M2)
-    import aeroservo.physics.stability as stability
-
     rng = np.random.default_rng(11)
     m = 6
     M0, M1, M2 = rng.normal(size=(3, m, m))
@@ -46,7 +46,6 @@ def test_linear_pencil_roots_are_the_quadratics_determinant_zeros(nonzero):
         M2[:, 2:] = 0.0
     L, R = stability._linear_pencil(M0, M1, M2)
     assert L.shape[0] == (2 * m if nonzero == "full" else m + 2)
-    from scipy import linalg
     roots = linalg.eigvals(L, R)
     roots = roots[np.isfinite(roots)]
     assert roots.size == m + np.linalg.matrix_rank(M2)
@@ -59,8 +58,6 @@ def test_linear_pencil_roots_are_the_quadratics_determinant_zeros(nonzero):
 def test_polishing_never_moves_a_candidate_below_the_floor():
     # a real eigenvalue U - 3e-8 crosses far below the floor (1e-5 at U_max = 10); a candidate
     # just above the floor must not be polished into that root
-    import aeroservo.physics.stability as stability
-
     U_max = 10.0
     floor = stability._floor(U_max)
     assert floor > 3e-8
@@ -196,8 +193,6 @@ def test_wide_speed_range_keeps_every_crossing(model, U_max, onsets):
 
 
 def test_cross_check_flags_a_crossing_missed_below_the_linear_sweep(monkeypatch):
-    import aeroservo.physics.stability as stability
-
     real_roots = stability._quadratic_real_roots
     # lose every flutter candidate (bialternate sums are larger than A itself)
     assert stability_boundaries(Aircraft(), 3000.0).consistent
@@ -275,8 +270,6 @@ def test_pairs_once_rejects_bad_input():
 
 @pytest.mark.parametrize("sweep_points, low", [(400, 40), (40, 10), (5, 10), (1000, 100)])
 def test_cross_check_sweep_has_its_low_speed_points_and_then_the_linear_ones(sweep_points, low):
-    import aeroservo.physics.stability as stability
-
     U = stability._cross_check_speeds(10.0, sweep_points)
     linear_start = 10.0 / sweep_points
     assert np.count_nonzero(U < linear_start * (1 - 1e-12)) == low
