@@ -110,6 +110,36 @@ def test_roger_realisation_has_the_same_aeroelastic_poles_plus_lag_poles():
         assert np.sum(np.abs(roger - (-b * Omega)) < 1e-8) >= 2
 
 
+@pytest.mark.parametrize("model", [
+    Airfoil(lag_realisation="roger"),
+    Airfoil(lag_realisation="roger", plunge_reference="mid_chord", a_e=-0.2),
+    Aircraft(airfoil=Airfoil(lag_realisation="roger"), tail_ratio=0.5),
+])
+def test_roger_s_unseen_lag_states_are_an_orthonormal_invariant_basis(model):
+    # (n_xi - 1) directions per lag vector that the loads do not read: each coefficient maps
+    # them into themselves (so A(U) is block triangular), C is zero on them, and their
+    # eigenvalues are Roger's extra lag poles -b_i U/b_s
+    cs = model.coefficients()
+    W = cs.unobservable
+    lag_states = sum(name.startswith("lag_") for name in cs.state_names)
+    surfaces = 1 if isinstance(model, Airfoil) else 2
+    assert W.shape == (cs.A0.shape[0], lag_states - surfaces * len(JONES_WAGNER.lags))
+    assert np.allclose(W.T @ W, np.eye(W.shape[1]), rtol=0, atol=1e-15)
+    assert not np.any(cs.C @ W)
+    U = 5.0
+    A = cs.A(U)
+    assert np.linalg.norm(A @ W - W @ (W.T @ A @ W)) < 1e-14 * np.linalg.norm(A)
+    block = np.sort(np.linalg.eigvals(W.T @ A @ W).real)
+    assert np.allclose(block[-2:], -JONES_WAGNER.lags[0] * U * 50.0, rtol=1e-12)
+    assert not W.flags.writeable
+
+
+def test_only_roger_s_real_state_spaces_declare_unseen_states():
+    assert Airfoil().coefficients().unobservable is None
+    assert Aircraft().coefficients().unobservable is None
+    assert Airfoil(lag_realisation="roger").coefficients(a_e=-0.4 + 1e-30j).unobservable is None
+
+
 def test_divergence_speed_formula():
     af = Airfoil(a_e=-0.3)
     assert af.divergence_speed == pytest.approx(2.0 * 0.5 * np.sqrt(40 / 0.4))

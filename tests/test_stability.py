@@ -1,10 +1,14 @@
 """Stability boundaries and the stability index, against analytic values and brute force."""
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy import linalg
 from scipy.optimize import linear_sum_assignment
 
 from aeroservo import Aircraft, Airfoil
+from aeroservo.design.control import lqr_design
+from aeroservo.physics.models import PolynomialStateSpace
 import aeroservo.physics.stability as stability
 from aeroservo.physics.flutter import exact_flutter
 from aeroservo.physics.stability import bialternate_sum, boundaries_table, ks_members, stability_boundaries, stability_index
@@ -275,3 +279,73 @@ def test_cross_check_sweep_has_its_low_speed_points_and_then_the_linear_ones(swe
     assert np.count_nonzero(U < linear_start * (1 - 1e-12)) == low
     assert U[0] == pytest.approx(10 * stability._floor(10.0)) and U[-1] == 10.0
     assert np.all(np.diff(U) > 0)
+
+
+class _TwoBlocks:
+    """A(U) with states 2, 3 that nothing else sees (a declared ``unobservable`` basis): state 0
+    diverges at U = 3 and drives the pair, whose eigenvalues 0.5 U - 1 +- 2i flutter at U = 2.
+    ``gain`` on state 2 (input into state 0) feeds the pair back into the rest."""
+
+    time_scale = 1.0
+
+    def coefficients(self):
+        A0 = np.array([[-3.0, 0, 0, 0], [0, -1, 0, 0], [1, 0, -1, -2], [0, 0, 2, -1]])
+        A1 = np.diag([1.0, 0, 0.5, 0.5])
+        W = np.eye(4)[:, 2:]
+        return PolynomialStateSpace(A0, A1, np.zeros((4, 4)), np.eye(4)[:, :1], np.eye(4)[:2],
+                                    ("x0", "x1", "x2", "x3"), ("x0", "x1"), W)
+
+
+def _without_basis(model):
+    """The same model with its ``unobservable`` basis withheld: the crossings from the whole pencils."""
+    class Whole:
+        time_scale = model.time_scale
+
+        def coefficients(self):
+            return dataclasses.replace(model.coefficients(), unobservable=None)
+    return Whole()
+
+
+def _crossing_rows(sb):
+    return [(c.kind, c.direction, round(c.U, 9), round(c.frequency, 9)) for c in sb.crossings]
+
+
+def test_the_unseen_states_crossings_are_found_apart_from_the_rest():
+    # each block's crossing: the pair's flutter exists only in the unseen block's pencils
+    sb = stability_boundaries(_TwoBlocks(), 10.0)
+    assert _crossing_rows(sb) == [("flutter", "onset", 2.0, 2.0), ("divergence", "onset", 3.0, 0.0)]
+    assert sb.consistent
+    assert _crossing_rows(stability_boundaries(_without_basis(_TwoBlocks()), 10.0)) == _crossing_rows(sb)
+
+
+def test_a_gain_that_feeds_the_unseen_states_back_gets_the_whole_pencils():
+    # with u = 4 x2 into state 0 the blocks couple: det A(U) = 0 moves from U = 3 to ~4.15 and the
+    # deflated blocks would still say 3, which polishing on A(U) would then reject
+    G = np.array([[0.0, 0.0, 4.0, 0.0]])
+    whole = stability_boundaries(_without_basis(_TwoBlocks()), 10.0, gain=G)
+    assert 3.5 < whole.first("divergence") < 5.0
+    assert _crossing_rows(stability_boundaries(_TwoBlocks(), 10.0, gain=G)) == _crossing_rows(whole)
+
+
+@pytest.mark.parametrize("model", [
+    Airfoil(lag_realisation="roger"),
+    Aircraft(airfoil=Airfoil(lag_realisation="roger", a_e=-0.2), tail_ratio=0.5),
+])
+def test_roger_crossings_from_the_deflated_pencils_equal_the_whole_ones(model, monkeypatch):
+    # open loop and an LQR closed loop (whose gain leaves the unseen lag states alone); the
+    # pencils are the minimal form's sizes plus the unseen block's
+    cs = model.coefficients()
+    gain = lqr_design(model, 6.0).G
+    sizes = []
+    real_roots = stability._quadratic_real_roots
+    monkeypatch.setattr(stability, "_quadratic_real_roots",
+                        lambda M0, *rest: sizes.append(M0.shape[0]) or real_roots(M0, *rest))
+    n, k = cs.A0.shape[0], cs.unobservable.shape[1]
+    for G in (None, gain):
+        sizes.clear()
+        sb = stability_boundaries(model, 15.0, gain=G)
+        assert max(sizes) == (n - k) * (n - k - 1) // 2  # the complement's flutter pencil
+        assert sb.crossings and sb.consistent
+        whole = stability_boundaries(_without_basis(model), 15.0, gain=G)
+        assert [(c.kind, c.direction) for c in sb.crossings] == [(c.kind, c.direction) for c in whole.crossings]
+        assert np.allclose([c.U for c in sb.crossings], [c.U for c in whole.crossings], rtol=1e-12, atol=0)

@@ -77,6 +77,11 @@ class PolynomialStateSpace:
         Selects every non-aerodynamic state (the paper's C: identity with the
         aerodynamic lag states removed) [-].
     state_names, output_names : tuple of str
+    unobservable : ndarray of shape (n, k), or None
+        An orthonormal basis [-] of states that no other state and no output sees: each of
+        ``A0, A1, A2`` maps their span into itself and ``C`` is zero on it, so their eigenvalues
+        are those of the ``k x k`` block alone (Roger's extra lag states, paper/model.md §6). None
+        when there are none, or for a complex-stepped state space.
     """
 
     A0: np.ndarray
@@ -86,11 +91,13 @@ class PolynomialStateSpace:
     C: np.ndarray
     state_names: tuple[str, ...]
     output_names: tuple[str, ...]
+    unobservable: np.ndarray | None = None
 
     def read_only(self) -> "PolynomialStateSpace":
         """This state space with its arrays made read-only, so that a shared copy cannot be changed."""
-        for matrix in (self.A0, self.A1, self.A2, self.B, self.C):
-            matrix.setflags(write=False)
+        for matrix in (self.A0, self.A1, self.A2, self.B, self.C, self.unobservable):
+            if matrix is not None:
+                matrix.setflags(write=False)
         return self
 
     def A(self, U):
@@ -176,6 +183,7 @@ def _surface_terms(mass, stiffness, surfaces, mu, omega_h, lag_realisation, nq, 
                     "Lq": [None, None, None],
                     "Lv": [np.asarray(T, dtype), None, None],
                     "Ll": [None, -bi * w_per_U * np.eye(n_xi), None],
+                    "load": g[0],  # the loads see v_i only through g . v_i
                 })
                 lag_names.extend(f"lag_{s.name}_{i + 1}_{nm}" for nm in s.coordinate_names)
     return M, Kq, Dq, E_blocks, lag_rows, lag_names
@@ -240,6 +248,7 @@ def _assemble(
     B[rows, 0] = solve(-Msb * omega_beta**2)
 
     start = 2 * nq
+    unobservable = []
     for blk, lr, size in zip(E_blocks, lag_rows, sizes):
         cols = slice(start, start + size)
         for p in range(3):
@@ -248,13 +257,25 @@ def _assemble(
                 term = lr[key][p]
                 if term is not None:
                     A[p][cols, target] = A[p][cols, target] + term
+        if "load" in lr and dtype == float:  # not for a complex step: no one deflates those
+            unobservable.append(_unseen_lag_states(lr["load"], n, cols))
         start += size
 
     rate_names = tuple(f"{nm}_dot" for nm in coordinate_names)
     state_names = tuple(coordinate_names) + rate_names + tuple(lag_names)
     output_names = state_names[: 2 * nq]
     C = np.eye(n)[: 2 * nq]
-    return PolynomialStateSpace(A[0], A[1], A[2], B, C, state_names, output_names)
+    basis = np.hstack(unobservable) if unobservable else None
+    return PolynomialStateSpace(A[0], A[1], A[2], B, C, state_names, output_names, basis)
+
+
+def _unseen_lag_states(load, n, cols):
+    """An orthonormal basis, in the n states, of one Roger lag vector's directions ``v`` with
+    ``load . v = 0``: nothing reads them, and ``v' = -b_i (U/b_s) v`` keeps them there (§6)."""
+    _, _, vh = np.linalg.svd(load[None, :])
+    basis = np.zeros((n, load.size - 1))
+    basis[cols] = vh[1:].T
+    return basis
 
 
 def _plunge_map(plunge_reference: str, a_e, nq: int, h: int, alpha: int):

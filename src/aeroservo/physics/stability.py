@@ -76,6 +76,10 @@ FLOOR_SCALE = 100.0
 #: LOW_SWEEP_RATIO linear points (40 for the default 400), at least LOW_SWEEP_MIN.
 LOW_SWEEP_RATIO = 10
 LOW_SWEEP_MIN = 10
+#: Largest ``||V^T A W|| / ||A||`` (Frobenius) with which the states ``W`` that nothing sees count as
+#: decoupled from the rest ``V``; an LQR gain leaves ~1e-16. The candidates move by about this
+#: much relative, far inside the polishing's 1e-7 bracket.
+DECOUPLING_RTOL = 1e-10
 
 
 @dataclass(frozen=True)
@@ -241,6 +245,32 @@ def _linear_pencil(M0, M1, M2):
     return L, R
 
 
+def _decoupled_blocks(A0, A1, A2, unobservable):
+    """Coefficient triples whose crossings together are those of ``A(U)`` (paper/model.md §11).
+
+    The whole system, or, when the states spanned by the orthonormal ``unobservable`` stay among
+    themselves for the three matrices (the closed loop's too: within :data:`DECOUPLING_RTOL`),
+    the system on those states and on their complement ``V``. In the basis ``[V, W]`` ``A(U)``
+    is then block triangular, so its eigenvalues are the two blocks' and every crossing is one
+    block's: the Roger aircraft's flutter pencil shrinks from 201 to 96 (the minimal form's) and
+    15. Each candidate is still confirmed and polished on ``A(U)`` itself, so the tolerance
+    bounds only how far a candidate can move.
+    """
+    if unobservable is None:
+        return [(A0, A1, A2)]
+    W = unobservable
+    n, k = W.shape
+    # V: the identity's columns off W's rows (so M2 keeps its few nonzero rows), and W's
+    # complement on them
+    touched = np.any(W != 0, axis=1)
+    V = np.zeros((n, n - k))
+    V[~touched, : n - touched.sum()] = np.eye(n - touched.sum())
+    V[touched, n - touched.sum():] = np.linalg.svd(W[touched].T)[2][k:].T
+    if any(np.linalg.norm(V.T @ A @ W) > DECOUPLING_RTOL * np.linalg.norm(A) for A in (A0, A1, A2)):
+        return [(A0, A1, A2)]  # e.g. a gain that feeds those states back
+    return [tuple(V.T @ A @ V for A in (A0, A1, A2)), tuple(W.T @ A @ W for A in (A0, A1, A2))]
+
+
 def _floor(U_max):
     """Lowest airspeed at which crossings are sought [-]."""
     return U_FLOOR * min(U_max, FLOOR_SCALE)
@@ -355,11 +385,12 @@ def stability_boundaries(model, U_max: float, gain=None, *, sweep_points: int = 
     def A_of_U(U):
         return A0 + U * A1 + U * U * A2
 
-    candidates = []
-    for U in _quadratic_real_roots(A0, A1, A2, U_max):
-        candidates.append((U, "divergence"))
-    for U in _quadratic_real_roots(bialternate_sum(A0), bialternate_sum(A1), bialternate_sum(A2), U_max):
-        candidates.append((U, "flutter"))
+    divergence, flutter = [], []
+    for M0, M1, M2 in _decoupled_blocks(A0, A1, A2, cs.unobservable):
+        divergence.extend(_quadratic_real_roots(M0, M1, M2, U_max))
+        if M0.shape[0] > 1:
+            flutter.extend(_quadratic_real_roots(bialternate_sum(M0), bialternate_sum(M1), bialternate_sum(M2), U_max))
+    candidates = [(U, "divergence") for U in sorted(divergence)] + [(U, "flutter") for U in sorted(flutter)]
 
     scale = _matrix_scale(A0, A1, A2)
     crossings: list[Crossing] = []
