@@ -262,6 +262,26 @@ def test_result_type():
 # Semisimple repeated eigenvalues that no parameter moves (Roger's lag poles, paper/model.md §13)
 # ------------------------------------------------------------------------------------------
 
+@pytest.mark.parametrize("n, density", [(0, 0.0), (1, 0.0), (6, 0.1), (18, 0.05), (18, 0.15), (40, 0.03)])
+def test_eigenvalue_clusters_are_the_graph_s_connected_components(n, density):
+    # chains as long as the matrix must be joined whole; scipy's sparse graph is the truth
+    from scipy.sparse.csgraph import connected_components
+
+    from aeroservo.design import sensitivity
+
+    rng = np.random.default_rng(n)
+    close = rng.random((n, n)) < density
+    close = close | close.T
+    if n > 2:
+        chain = rng.permutation(n)[: n // 2]
+        close[chain[:-1], chain[1:]] = close[chain[1:], chain[:-1]] = True
+    count, label = connected_components(close, directed=False) if n else (0, np.array([], int))
+    want = [np.flatnonzero(label == k) for k in range(count)]
+    want = [g for g in want if g.size > 1]
+    got = sensitivity._clusters(close)
+    assert [g.tolist() for g in got] == [g.tolist() for g in want]
+
+
 _S0 = np.array([[1.0, 0.3, -0.2, 0.5], [0.1, 1.0, 0.4, -0.3], [-0.4, 0.2, 1.0, 0.1], [0.2, -0.5, 0.3, 1.0]])
 _S1 = np.array([[0.0, 0.2, 0.1, 0.0], [0.3, 0.0, 0.0, 0.1], [0.0, -0.2, 0.0, 0.4], [0.1, 0.0, -0.3, 0.0]])
 
