@@ -49,6 +49,11 @@ Last bits accepted (b4a1bb6, 79689d1; the committed search rerun and re-accepted
 crossings' pencils are m + (nonzero rows of M2) wide instead of 2m (the Roger aircraft's flutter
 pencil 201, was 306), and the search's 40-point cross-check sweeps check 10 low speeds instead
 of 40. See docs/performance.md for the paired measurements and the whole run.
+
+Roger's unseen lag states (db0e4b3, last bits accepted again): their own pencils and the
+complement's instead of the whole (the Roger aircraft's flutter pencil 96 + 15, was 201);
+the first 12 Sobol candidates in-process with and without, order alternating: 25.71 -> 19.71 s
+(0.77). The whole first seed then took 882 s wall, 1.66 s of CPU per candidate.
 """
 from __future__ import annotations
 
