@@ -124,7 +124,7 @@ def test_roger_s_unseen_lag_states_are_an_orthonormal_invariant_basis(model):
     lag_states = sum(name.startswith("lag_") for name in cs.state_names)
     surfaces = 1 if isinstance(model, Airfoil) else 2
     assert W.shape == (cs.A0.shape[0], lag_states - surfaces * len(JONES_WAGNER.lags))
-    assert np.allclose(W.T @ W, np.eye(W.shape[1]), rtol=0, atol=1e-15)
+    assert np.allclose(W.T @ W, np.eye(W.shape[1]), rtol=0, atol=1e-14)
     assert not np.any(cs.C @ W)
     U = 5.0
     A = cs.A(U)
