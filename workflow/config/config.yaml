@@ -268,8 +268,9 @@ tailoring:
 # "Speed"). Above report_above_minutes of CPU the estimate and its three largest parts are printed.
 # The costs do not change any result; measured with one BLAS thread by
 # tests/benchmarks/bench_cost_model.py, which prints these entries. Measured on a shared machine
-# (load average 5.5 on 2 cores), where CPU times read 1.2-2x a quiet one's (a search candidate
-# 2.35 s here, 1.10-1.24 s quiet, tests/benchmarks/bench_search_candidate.py): the estimate leans high.
+# (load average 5.5 on 2 cores), where CPU times read 1.2-2x a quiet one's: the estimate leans high.
+# Except the search candidate's, read from a whole run of the search: its estimate (57 min for both
+# seeds) is near the measured 61 min of CPU, which includes the outputs and figures.
 cost_model:
   report_above_minutes: 10
   per_call:                # CPU seconds of one call [s], and where the number comes from
@@ -292,7 +293,7 @@ cost_model:
     tailoring_speed_airfoil: {seconds: 0.000463, source: "3-cycle runs with 9 and 3 speeds, the slope; tests/benchmarks/bench_cost_model.py --repeat 3 on 5293102, AMD EPYC, load average 5.5 (other sessions' jobs)"}
     tailoring_cycle_aircraft: {seconds: 0.00114, source: "3-cycle runs with 9 and 3 speeds, the intercept less the stability check; tests/benchmarks/bench_cost_model.py --repeat 3 on 5293102, AMD EPYC, load average 5.5 (other sessions' jobs)"}
     tailoring_speed_aircraft: {seconds: 0.000639, source: "3-cycle runs with 9 and 3 speeds, the slope; tests/benchmarks/bench_cost_model.py --repeat 3 on 5293102, AMD EPYC, load average 5.5 (other sessions' jobs)"}
-    search_candidate: {seconds: 2.35, source: "the first 4 Sobol candidates scored in full, the mean; tests/benchmarks/bench_cost_model.py --repeat 3 on 5293102, AMD EPYC, load average 5.5 (other sessions' jobs)"}
+    search_candidate: {seconds: 1.66, source: "the whole first seed (1,024 + the default, two chunk jobs at a time) on 1a5fbc6: 1,700 s of CPU for 1,025 candidates, the jobs' start-up included (docs/performance.md); tests/benchmarks/bench_cost_model.py --repeat 3 on 9e14e70 gives 1.16 s in one process, without two jobs sharing the machine, AMD EPYC"}
 
 # The reconstruction search (target `reconstruction_search`, not part of `all`; paper/model.md §20): which set
 # of the unstated assumptions does the paper support? Candidates are drawn by a scrambled Sobol
