@@ -259,13 +259,12 @@ def _decoupled_blocks(A0, A1, A2, unobservable):
     if unobservable is None:
         return [(A0, A1, A2)]
     W = unobservable
-    n, k = W.shape
-    # V: the identity's columns off W's rows (so M2 keeps its few nonzero rows), and W's
-    # complement on them
+    # V: the identity's columns off W's rows (so M2 keeps its few nonzero rows), then W's
+    # complement on those rows
     touched = np.any(W != 0, axis=1)
-    V = np.zeros((n, n - k))
-    V[~touched, : n - touched.sum()] = np.eye(n - touched.sum())
-    V[touched, n - touched.sum():] = np.linalg.svd(W[touched].T)[2][k:].T
+    complement = np.zeros((W.shape[0], touched.sum() - W.shape[1]))
+    complement[touched] = np.linalg.svd(W[touched].T)[2][W.shape[1]:].T
+    V = np.hstack([np.eye(W.shape[0])[:, ~touched], complement])
     if any(np.linalg.norm(V.T @ A @ W) > DECOUPLING_RTOL * np.linalg.norm(A) for A in (A0, A1, A2)):
         return [(A0, A1, A2)]  # e.g. a gain that feeds those states back
     return [tuple(V.T @ A @ V for A in (A0, A1, A2)), tuple(W.T @ A @ W for A in (A0, A1, A2))]
